@@ -12,6 +12,7 @@ add_library(trainbridge_core STATIC
   vehicle/multibody_vehicle.cpp
   vehicle/multibody_linearization.cpp
   bridge/beam_element.cpp
+  bridge/shell_element.cpp
   bridge/fe_assembly.cpp
   bridge/sparse_ldlt.cpp
   bridge/modal_solver.cpp

@@ -26,6 +26,7 @@ trainbridge_test(cli_tests cli/cli_test.cpp)
 add_dependencies(cli_tests trainbridge)
 trainbridge_test(bridge_tests
   bridge/beam_element_test.cpp
+  bridge/shell_element_test.cpp
   bridge/fe_assembly_test.cpp
   bridge/modal_solver_test.cpp
   bridge/fe_model_reader_test.cpp

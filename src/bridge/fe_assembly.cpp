@@ -1,6 +1,7 @@
 #include "bridge/fe_assembly.h"
 
 #include "bridge/beam_element.h"
+#include "bridge/shell_element.h"
 #include "io/input_error.h"
 
 #include <Eigen/Geometry>
@@ -51,6 +52,32 @@ void addBeams(const FeModel& m, Triplets& K, Triplets& M) {
                 const int gj = 6 * (j < 6 ? b.node1 : b.node2) + j % 6;
                 K.emplace_back(gi, gj, k(i, j));
                 M.emplace_back(gi, gj, mm(i, j));
+            }
+    }
+}
+
+void addShells(const FeModel& m, Triplets& K, Triplets& M) {
+    for (size_t e = 0; e < m.shells.size(); ++e) {
+        const FeShell& sh = m.shells[e];
+        const std::string what = "shell " + std::to_string(e);
+        for (int n : sh.nodes) checkNode(m, n, what);
+        if (sh.section < 0 || sh.section >= static_cast<int>(m.shell_sections.size()))
+            fail(m, what + ": shell section " + std::to_string(sh.section) + " out of range");
+        const ShellSection& s = m.shell_sections[sh.section];
+        if (!(s.E_Pa > 0 && s.thickness_m > 0 && s.density_kg_m3 >= 0 && s.poisson > -1 &&
+              s.poisson < 0.5))
+            fail(m, "shell section '" + s.name + "': E and thickness must be positive, density "
+                    "not negative, Poisson's ratio in (-1, 0.5)");
+        std::array<Eigen::Vector3d, 4> x;
+        for (int i = 0; i < 4; ++i) x[i] = m.nodes_m[sh.nodes[i]];
+        const std::string bad = checkShellGeometry(x);
+        if (!bad.empty()) fail(m, what + ": " + bad);
+        const ShellMatrices e24 = calcShellMatrices(s, x);
+        for (int i = 0; i < 24; ++i)
+            for (int j = 0; j < 24; ++j) {
+                const int gi = 6 * sh.nodes[i / 6] + i % 6, gj = 6 * sh.nodes[j / 6] + j % 6;
+                K.emplace_back(gi, gj, e24.K(i, j));
+                M.emplace_back(gi, gj, e24.M(i, j));
             }
     }
 }
@@ -149,6 +176,7 @@ FeSystem assembleFeSystem(const FeModel& model) {
     if (model.nodes_m.empty()) fail(model, "the model has no nodes");
     Triplets k, m;
     addBeams(model, k, m);
+    addShells(model, k, m);
     addSpringsAndMasses(model, k, m);
     const int n = model.getDofCount();
     SparseMatrix K(n, n), M(n, n);

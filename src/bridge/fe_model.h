@@ -1,7 +1,8 @@
 // A finite-element model of a bridge: nodes with six dofs (ux uy uz rx ry rz
 // along and about the global x (along the bridge), y (lateral), z (up)),
-// 3D Timoshenko beams with eccentric connections, springs between two
-// nodes per direction, point masses, rigid links and coupled dofs, supports.
+// 3D Timoshenko beams with eccentric connections, flat four-node shells,
+// springs between two nodes per direction, point masses, rigid links and
+// coupled dofs, supports.
 #pragma once
 
 #include <Eigen/Core>
@@ -34,6 +35,18 @@ struct FeBeam {
     Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
 };
 
+struct ShellSection {
+    std::string name;
+    double E_Pa = 0, poisson = 0, density_kg_m3 = 0;
+    double thickness_m = 0;
+};
+
+// Nodes in order around the element; the four must lie in one plane.
+struct FeShell {
+    std::array<int, 4> nodes{-1, -1, -1, -1};
+    int section = -1;
+};
+
 struct FeSpring {
     int node1 = -1, node2 = -1;
     DofValues stiffness{};  // per global dof, N/m or N m/rad
@@ -64,6 +77,8 @@ struct FeModel {
     std::vector<Eigen::Vector3d> nodes_m;
     std::vector<BeamSection> sections;
     std::vector<FeBeam> beams;
+    std::vector<ShellSection> shell_sections;
+    std::vector<FeShell> shells;
     std::vector<FeSpring> springs;
     std::vector<FePointMass> masses;
     std::vector<FeLink> links;

@@ -23,16 +23,6 @@ double eulerBernoulliHz(const BeamSection& s, double L, int n) {
            (2 * kPi);
 }
 
-// Simply supported Timoshenko beam with rotary inertia:
-// (rho^2 I / (kG)) w^4 - (rho A + rho I k^2 (1 + E/(kG))) w^2 + E I k^4 = 0, kG = G As/A.
-double timoshenkoHz(const BeamSection& s, double L, int n) {
-    const double k = n * kPi / L, rho = s.density_kg_m3, kG = s.G_Pa * s.shear_area_z_m2 / s.A_m2;
-    const double a = rho * rho * s.Iy_m4 / kG;
-    const double b = rho * s.A_m2 + rho * s.Iy_m4 * k * k * (1 + s.E_Pa / kG);
-    const double c = s.E_Pa * s.Iy_m4 * std::pow(k, 4);
-    return std::sqrt((b - std::sqrt(b * b - 4 * a * c)) / (2 * a)) / (2 * kPi);
-}
-
 std::vector<double> calcVerticalBendingHz(const BeamSection& s, double L, int elements, int count) {
     FeModel m = test::makeSimplySupportedBeam(s, L, elements);
     test::restrictToVerticalBending(m);
@@ -56,16 +46,16 @@ TEST(BeamElement, TimoshenkoDeepBeamConverges) {
     // L/h = 5: shear and rotary inertia lower the third frequency by ~30%.
     const BeamSection s = test::makeRectangle(0.5, 1.0, true);
     const double L = 5;
-    EXPECT_LT(timoshenkoHz(s, L, 3), 0.8 * eulerBernoulliHz(s, L, 3));
+    EXPECT_LT(test::timoshenkoHz(s, L, 3), 0.8 * eulerBernoulliHz(s, L, 3));
     double previous_error = 1;
     for (int elements : {10, 20, 40, 80}) {
         const std::vector<double> f = calcVerticalBendingHz(s, L, elements, 3);
-        const double error = std::abs(f[2] / timoshenkoHz(s, L, 3) - 1);
+        const double error = std::abs(f[2] / test::timoshenkoHz(s, L, 3) - 1);
         EXPECT_LT(error, previous_error) << elements << " elements";
         previous_error = error;
         if (elements == 80) {
             for (int n = 1; n <= 3; ++n)
-                EXPECT_NEAR(f[n - 1] / timoshenkoHz(s, L, n), 1, 1e-3) << "mode " << n;
+                EXPECT_NEAR(f[n - 1] / test::timoshenkoHz(s, L, n), 1, 1e-3) << "mode " << n;
         }
     }
 }
