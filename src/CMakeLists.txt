@@ -12,12 +12,12 @@ add_library(trainbridge_core STATIC
   vehicle/multibody_vehicle.cpp
   vehicle/multibody_linearization.cpp
   bridge/beam_element.cpp
+  bridge/section_properties.cpp
   bridge/shell_element.cpp
   bridge/fe_assembly.cpp
   bridge/sparse_ldlt.cpp
   bridge/modal_solver.cpp
   bridge/fe_model_reader.cpp
-  bridge/section_properties.cpp
   bridge/viaduct_model.cpp
   bridge/viaduct_mode_shapes.cpp
   bridge/modal_bridge.cpp

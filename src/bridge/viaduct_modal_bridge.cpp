@@ -46,8 +46,7 @@ ModalBridge makeViaductModalBridge(const ViaductModel& v, const FeSystem& sys,
         return (1 - t) * of_station(v.stations[span * per_span + j]) +
                t * of_station(v.stations[span * per_span + j + 1]);
     };
-    const double girder_y[] = {v.web_spacing_m, 0, -v.web_spacing_m};
-    // Z: uz + rx y at the web; Y: uy - rx z at the bottom flange.
+    // Z and Y: the bottom flange under the web.
     for (int span = 0; span < v.spans; ++span)
         for (int g = 0; g < 3; ++g)
             for (int section = 1; section <= 15; ++section)
@@ -55,9 +54,7 @@ ModalBridge makeViaductModalBridge(const ViaductModel& v, const FeSystem& sys,
                     const Eigen::RowVectorXd row = shapesAt(
                         span, (section - 1) / 14.0 * v.span_length_m,
                         [&](const ViaductStation& st) -> Eigen::RowVectorXd {
-                            if (direction == 'Z')
-                                return shapesOf(st.steel, 2) + girder_y[g] * shapesOf(st.steel, 3);
-                            return shapesOf(st.steel, 1) - v.bottom_flange_z_m * shapesOf(st.steel, 3);
+                            return shapesOf(st.girder[g], direction == 'Z' ? 2 : 1);
                         });
                     char name[16];
                     std::snprintf(name, sizeof name, "%d%c%02d%c", span + 1, "ABC"[g], section,
@@ -67,26 +64,26 @@ ModalBridge makeViaductModalBridge(const ViaductModel& v, const FeSystem& sys,
 
     // SOFO strain gauges at a quarter of each span (Figs. 6-7): relative
     // longitudinal displacement of two points of the bottom flange under web B,
-    // over the gauge length. ux = ux + ry z at the flange's mid-thickness.
+    // over the gauge length.
     for (int span = 0; span < v.spans; ++span) {
         auto ux = [&](double x) {
             return shapesAt(span, x, [&](const ViaductStation& st) -> Eigen::RowVectorXd {
-                return shapesOf(st.steel, 0) + v.bottom_flange_z_m * shapesOf(st.steel, 4);
+                return shapesOf(st.girder[1], 0);
             });
         };
         const double x = v.span_length_m / 4, gauge = v.strain_gauge_m;
         b.outputs.push_back({std::to_string(span + 1) + "S16", "strain", "1",
                              (ux(x + gauge / 2) - ux(x - gauge / 2)) / gauge});
     }
-    // One stud at the first station of each span (over the bearings, where the
-    // slip is largest) and one at a quarter of the span: its spring times the
-    // slip between slab and steel.
+    // One stud over web B at the first station of each span (over the
+    // bearings, where the slip is largest) and one at a quarter of the span:
+    // its stiffness times the slip between the slab's underside and the web top.
     for (int span = 0; span < v.spans; ++span)
-        for (const auto& [where, j] : {std::pair{"bearing", 0}, std::pair{"quarter", (per_span - 1) / 4}}) {
+        for (const auto& [where, j] : {std::pair{"bearing", 0}, std::pair{"quarter", static_cast<int>(std::lround((per_span - 1) / 4.0))}}) {
             const ViaductStation& st = v.stations[span * per_span + j];
             b.outputs.push_back({"stud_" + std::to_string(span + 1) + "_" + where, "force", "N",
                                  v.stud_stiffness_N_m *
-                                     (shapesOf(st.slab, 0) - shapesOf(st.interface, 0))});
+                                     (shapesOf(st.stud_slab[1], 0) - shapesOf(st.stud_steel[1], 0))});
         }
     return b;
 }

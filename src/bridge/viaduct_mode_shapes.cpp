@@ -1,5 +1,7 @@
 #include "bridge/viaduct_mode_shapes.h"
 
+#include <Eigen/QR>
+
 #include <cmath>
 #include <sstream>
 
@@ -8,12 +10,38 @@ namespace tb {
 ViaductModeShape classifyViaductMode(const ViaductModel& v, const FeSystem& sys,
                                      const Eigen::VectorXd& shape) {
     const Eigen::VectorXd u = sys.T * shape;
-    const double edge = 6.8;  // torsion compared as deflection at the deck edge
-    // Per span, the three motions of the box's centreline at its stations.
-    std::vector<std::vector<Eigen::Vector3d>> motion(v.spans);  // (w, theta * edge, lateral)
-    for (const ViaductStation& s : v.stations)
-        motion[s.span].emplace_back(u[6 * s.steel + 2], u[6 * s.steel + 3] * edge,
-                                    u[6 * s.steel + 1]);
+    // The rigid-section motion (w, theta, v) that best fits, by least
+    // squares, the uy, uz of a set of nodes of a station, v read at the
+    // deck's centre of mass: so that w^2, (r theta)^2 and v^2, r the radius of
+    // gyration, compare the kinetic energies of the three motions.
+    auto fitRigidSection = [&](const std::vector<int>& nodes, double* residual) {
+        Eigen::MatrixXd A(2 * nodes.size(), 3);
+        Eigen::VectorXd b(2 * nodes.size());
+        for (size_t i = 0; i < nodes.size(); ++i) {
+            const Eigen::Vector3d& x = v.fe.nodes_m[nodes[i]];
+            A.row(2 * i) << 0, v.mass_centre_z_m - x.z(), 1;
+            A.row(2 * i + 1) << 1, x.y(), 0;
+            b[2 * i] = u[6 * nodes[i] + 1];
+            b[2 * i + 1] = u[6 * nodes[i] + 2];
+        }
+        const Eigen::Vector3d c = A.colPivHouseholderQr().solve(b);
+        if (residual) *residual = (A * c - b).squaredNorm();
+        return c;
+    };
+    // Per span, the motion of the closed cells at each station (the flapping
+    // of the slab's cantilevers is not the box's twist); the whole deck's
+    // departure from a rigid section says how much the section deforms.
+    ViaductModeShape r;
+    std::vector<std::vector<Eigen::Vector3d>> motion(v.spans);  // (w, r theta, v)
+    double deformation = 0, total = 0;
+    for (const ViaductStation& s : v.stations) {
+        double residual;
+        fitRigidSection(s.deck, &residual);
+        deformation += residual;
+        for (int n : s.deck) total += u[6 * n + 1] * u[6 * n + 1] + u[6 * n + 2] * u[6 * n + 2];
+        const Eigen::Vector3d c = fitRigidSection(s.box, nullptr);
+        motion[s.span].emplace_back(c[0], c[1] * v.radius_of_gyration_m, c[2]);
+    }
     Eigen::Vector3d energy = Eigen::Vector3d::Zero();
     std::vector<double> span_energy(v.spans, 0);
     for (int sp = 0; sp < v.spans; ++sp)
@@ -24,8 +52,9 @@ ViaductModeShape classifyViaductMode(const ViaductModel& v, const FeSystem& sys,
     int k;
     energy.maxCoeff(&k);
     static const char* kKinds[] = {"vertical bending", "torsion", "lateral bending"};
-    ViaductModeShape r;
-    r.kind = kKinds[k];
+    // A mode in which the sections deform more than they move is local
+    // (plates of the box or the slab, cross-section distortion).
+    r.kind = deformation > 0.5 * total ? "local" : kKinds[k];
 
     // Order: half-waves of that motion in the span that moves most.
     int top = 0;
@@ -46,8 +75,7 @@ ViaductModeShape classifyViaductMode(const ViaductModel& v, const FeSystem& sys,
     for (int sp = 0; sp < v.spans; ++sp) {
         const int n = motion[sp].size();
         double a = 0;
-        for (int j = 0; j < n; ++j)
-            a += motion[sp][j][k] * std::sin(r.order * M_PI * j / (n - 1));
+        for (int j = 0; j < n; ++j) a += motion[sp][j][k] * std::sin(r.order * M_PI * j / (n - 1));
         r.span_amplitude.push_back(a);
         largest = std::max(largest, std::abs(a));
     }

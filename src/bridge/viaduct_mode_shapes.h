@@ -16,7 +16,7 @@
 namespace tb {
 
 struct ViaductModeShape {
-    std::string kind;  // "vertical bending", "torsion", "lateral bending"
+    std::string kind;  // "vertical bending", "torsion", "lateral bending", "local"
     int order = 0;     // half-waves along the span that moves most
     std::vector<double> span_amplitude;  // signed, largest |.| = 1
     std::string description;
@@ -30,5 +30,6 @@ ViaductModeShape classifyViaductMode(const ViaductModel& v, const FeSystem& sys,
 // "symmetrical" pattern), -1 when it is the negative mirror image
 // ("anti-symmetrical"): (-1)^(n+1) 2 (a1 a2 + a2 a3) / (a1^2 + 2 a2^2 + a3^2).
 double calcSpans123Phase(const ViaductModeShape& s);
+
 
 }  // namespace tb

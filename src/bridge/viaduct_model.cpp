@@ -3,19 +3,46 @@
 #include "bridge/section_properties.h"
 #include "io/toml_reader.h"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 
 namespace tb {
 namespace {
 
 struct Material {
-    double E_Pa, G_Pa, density_kg_m3;
+    double E_Pa, poisson, density_kg_m3;
+    double getG() const { return E_Pa / (2 * (1 + poisson)); }
+};
+
+// Everything the description gives, in SI units, before any node exists.
+struct ViaductInput {
+    std::string name;
+    int spans = 0, elements_per_span = 0;
+    double span_length_m = 0, pier_gap_m = 0, max_shell_width_m = 0;
+    bool paired_bearings = false;
+    bool shell = false;  // girder_model: shells, or one beam
+    Material steel{}, concrete{}, ballast{}, panel{}, rail{};
+    double web_height_m = 0, web_thickness_m = 0, web_spacing_m = 0;
+    double bottom_flange_width_m = 0, bottom_flange_thickness_m = 0;
+    double top_flange_width_m = 0, top_flange_thickness_m = 0, steel_added_kg_m = 0;
+    double stiffener_width_m = 0, stiffener_thickness_m = 0, torsion_factor = 1;
+    double cross_frame_spacing_m = 0, cross_frame_area_m2 = 0, end_diaphragm_thickness_m = 0;
+    double slab_width_m = 0, slab_thickness_m = 0;
+    double stud_N_m = 0, studs_per_m = 0;
+    double ballast_width_m = 0, ballast_depth_m = 0;
+    double panel_width_m = 0, panel_height_m = 0;
+    std::vector<double> track_centres_y_m;
+    double rail_spacing_m = 0, rail_A_m2 = 0, rail_Iy_m4 = 0, rail_Iz_m4 = 0, rail_J_m4 = 0;
+    double rail_height_m = 0, pad_N_m = 0, pad_lateral_N_m = 0, sleeper_kg = 0;
+    double sleeper_spacing_m = 0;
 };
 
 class ViaductReader : public TomlReader {
 public:
     using TomlReader::TomlReader;
-    ViaductModel read();
+    ViaductInput read() const;
 
 private:
     const toml::table& table(const toml::table& root, const char* key) const {
@@ -23,121 +50,117 @@ private:
         if (!t) fail(&root, std::string("expected a [") + key + "] table");
         return *t;
     }
-    Material readMaterial(const toml::table& t, const std::string& where) const {
-        const double E = requirePositive(t, "E_Pa", where);
-        const double nu = require<double>(t, "poisson", where);
-        if (!(nu > -1 && nu < 0.5)) fail(t.get("poisson"), where + ".poisson must lie in (-1, 0.5)");
-        return {E, E / (2 * (1 + nu)), requirePositive(t, "density_kg_m3", where)};
+    Material readMaterial(const toml::table& t, const std::string& where, const char* E = "E_Pa",
+                          const char* nu = "poisson", const char* rho = "density_kg_m3") const {
+        const double poisson = require<double>(t, nu, where);
+        if (!(poisson > -1 && poisson < 0.5))
+            fail(t.get(nu), where + "." + nu + " must lie in (-1, 0.5)");
+        return {requirePositive(t, E, where), poisson, requirePositive(t, rho, where)};
     }
 };
 
-int addNode(FeModel& m, double x, double y, double z) {
-    m.nodes_m.emplace_back(x, y, z);
-    return m.nodes_m.size() - 1;
-}
-
-int addSection(FeModel& m, const std::string& name, const Material& mat, double A, double Iy,
-               double Iz, double J, double shear_y, double shear_z, double added) {
-    BeamSection s;
-    s.name = name;
-    s.E_Pa = mat.E_Pa;
-    s.G_Pa = mat.G_Pa;
-    s.density_kg_m3 = mat.density_kg_m3;
-    s.A_m2 = A;
-    s.Iy_m4 = Iy;
-    s.Iz_m4 = Iz;
-    s.J_m4 = J;
-    s.shear_area_y_m2 = shear_y;
-    s.shear_area_z_m2 = shear_z;
-    s.added_mass_kg_m = added;
-    m.sections.push_back(s);
-    return m.sections.size() - 1;
-}
-
-ViaductModel ViaductReader::read() {
+ViaductInput ViaductReader::read() const {
     const toml::table root = parse();
+    const std::string top = "the viaduct";
     checkKeys(root, {"type", "name", "spans", "span_length_m", "pier_gap_m", "elements_per_span",
-                     "fixed_bearings", "steel", "slab", "studs", "ballast", "lateral_panels",
-                     "track"},
-              "the viaduct");
-    if (require<std::string>(root, "type", "the viaduct") != "composite-viaduct")
+                     "girder_model", "max_shell_width_m", "fixed_bearings", "steel", "cross_frames", "slab",
+                     "studs", "ballast", "lateral_panels", "track"},
+              top);
+    if (require<std::string>(root, "type", top) != "composite-viaduct")
         fail(root.get("type"), "this reader takes type = \"composite-viaduct\"");
-    ViaductModel v;
-    v.name = require<std::string>(root, "name", "the viaduct");
-    v.spans = require<int64_t>(root, "spans", "the viaduct");
-    if (v.spans < 1) fail(root.get("spans"), "spans must be at least 1");
-    v.span_length_m = requirePositive(root, "span_length_m", "the viaduct");
-    v.pier_gap_m = requirePositive(root, "pier_gap_m", "the viaduct");
-    const int n = require<int64_t>(root, "elements_per_span", "the viaduct");
-    if (n < 4) fail(root.get("elements_per_span"), "elements_per_span must be at least 4");
+    ViaductInput in;
+    in.name = require<std::string>(root, "name", top);
+    in.spans = require<int64_t>(root, "spans", top);
+    if (in.spans < 1) fail(root.get("spans"), "spans must be at least 1");
+    in.span_length_m = requirePositive(root, "span_length_m", top);
+    in.pier_gap_m = requirePositive(root, "pier_gap_m", top);
+    in.elements_per_span = require<int64_t>(root, "elements_per_span", top);
+    if (in.elements_per_span < 4)
+        fail(root.get("elements_per_span"), "elements_per_span must be at least 4");
+    const std::string girder = get<std::string>(root, "girder_model", "beam", top);
+    if (girder != "beam" && girder != "shell")
+        fail(root.get("girder_model"), "girder_model must be \"beam\" or \"shell\"");
+    in.shell = girder == "shell";
+    // Keys that only one representation reads: an error in the other, not silence.
+    auto onlyFor = [&](const toml::table& t, const char* key, bool shell, const std::string& where) {
+        if (t.get(key) && in.shell != shell)
+            fail(t.get(key), where + key + " applies to girder_model = \"" + (shell ? "shell" : "beam") + "\" only");
+    };
+    onlyFor(root, "max_shell_width_m", true, "");
+    onlyFor(root, "cross_frames", true, "");
+    in.max_shell_width_m = get<double>(root, "max_shell_width_m", 2.0, top);
+    if (!(in.max_shell_width_m > 0)) fail(root.get("max_shell_width_m"), "max_shell_width_m must be positive");
     // Where each span's longitudinally fixed bearings are: at its start, or
     // "paired", the two spans meeting at every other pier fixed on it.
-    const std::string fixed = get<std::string>(root, "fixed_bearings", "span-start", "the viaduct");
+    const std::string fixed = get<std::string>(root, "fixed_bearings", "span-start", top);
     if (fixed != "span-start" && fixed != "paired")
         fail(root.get("fixed_bearings"), "fixed_bearings must be \"span-start\" or \"paired\"");
-    FeModel& m = v.fe;
-    m.source = getPath();
+    in.paired_bearings = fixed == "paired";
 
-    // Steel twin-cell box: three webs, bottom flange, a top flange on each web.
     const toml::table& st = table(root, "steel");
     checkKeys(st, {"E_Pa", "poisson", "density_kg_m3", "web_height_m", "web_thickness_m",
                    "web_spacing_m", "bottom_flange_width_m", "bottom_flange_thickness_m",
-                   "top_flange_width_m", "top_flange_thickness_m", "added_mass_kg_m",
-                   "torsion_factor"},
+                   "top_flange_width_m", "top_flange_thickness_m", "stiffener_width_m",
+                   "stiffener_thickness_m", "added_mass_kg_m", "torsion_factor"},
               "[steel]");
-    const Material steel = readMaterial(st, "[steel]");
-    const double hw = requirePositive(st, "web_height_m", "[steel]");
-    const double tw = requirePositive(st, "web_thickness_m", "[steel]");
-    const double sw = requirePositive(st, "web_spacing_m", "[steel]");
-    v.web_spacing_m = sw;
-    const double bb = requirePositive(st, "bottom_flange_width_m", "[steel]");
-    const double tb_ = requirePositive(st, "bottom_flange_thickness_m", "[steel]");
-    const double bt = requirePositive(st, "top_flange_width_m", "[steel]");
-    const double tt = requirePositive(st, "top_flange_thickness_m", "[steel]");
-    const double steel_added = get<double>(st, "added_mass_kg_m", 0.0, "[steel]");
-    std::vector<Rectangle> plates{{0, tb_ / 2, bb, tb_}};
-    for (double y : {-sw, 0.0, sw}) {
-        plates.push_back({y, tb_ + hw / 2, tw, hw});
-        plates.push_back({y, tb_ + hw + tt / 2, bt, tt});
+    in.steel = readMaterial(st, "[steel]");
+    in.web_height_m = requirePositive(st, "web_height_m", "[steel]");
+    in.web_thickness_m = requirePositive(st, "web_thickness_m", "[steel]");
+    in.web_spacing_m = requirePositive(st, "web_spacing_m", "[steel]");
+    in.bottom_flange_width_m = requirePositive(st, "bottom_flange_width_m", "[steel]");
+    if (in.bottom_flange_width_m < 2 * in.web_spacing_m)
+        fail(st.get("bottom_flange_width_m"), "[steel].bottom_flange_width_m must reach the outer webs (2 web_spacing_m)");
+    in.bottom_flange_thickness_m = requirePositive(st, "bottom_flange_thickness_m", "[steel]");
+    in.top_flange_width_m = requirePositive(st, "top_flange_width_m", "[steel]");
+    in.top_flange_thickness_m = requirePositive(st, "top_flange_thickness_m", "[steel]");
+    onlyFor(st, "stiffener_width_m", true, "[steel].");
+    onlyFor(st, "stiffener_thickness_m", true, "[steel].");
+    onlyFor(st, "torsion_factor", false, "[steel].");
+    if (in.shell) {
+        in.stiffener_width_m = requirePositive(st, "stiffener_width_m", "[steel]");
+        in.stiffener_thickness_m = requirePositive(st, "stiffener_thickness_m", "[steel]");
     }
-    const SectionProperties sp = calcSectionProperties(plates);
-    const double depth = tb_ + hw + tt;  // bottom of steel to the interface
-    v.bottom_flange_z_m = tb_ / 2;
+    // A beam has no cross-section distortion, shear lag or stud flexibility
+    // in torsion: an effective factor on Bredt's constant stands for them.
+    in.torsion_factor = get<double>(st, "torsion_factor", 1.0, "[steel]");
+    if (!(in.torsion_factor > 0 && in.torsion_factor <= 1))
+        fail(st.get("torsion_factor"), "[steel].torsion_factor must lie in (0, 1]");
+    in.steel_added_kg_m = requirePositive(st, "added_mass_kg_m", "[steel]", true);
+
+    if (in.shell) {
+        const toml::table& cf = table(root, "cross_frames");
+        checkKeys(cf, {"spacing_m", "diagonal_area_m2", "end_diaphragm_thickness_m"}, "[cross_frames]");
+        in.cross_frame_spacing_m = requirePositive(cf, "spacing_m", "[cross_frames]");
+        in.cross_frame_area_m2 = requirePositive(cf, "diagonal_area_m2", "[cross_frames]");
+        in.end_diaphragm_thickness_m = requirePositive(cf, "end_diaphragm_thickness_m", "[cross_frames]");
+    }
 
     const toml::table& sl = table(root, "slab");
     checkKeys(sl, {"E_Pa", "poisson", "density_kg_m3", "width_m", "thickness_m"}, "[slab]");
-    const Material concrete = readMaterial(sl, "[slab]");
-    const double bs = requirePositive(sl, "width_m", "[slab]");
-    const double ts = requirePositive(sl, "thickness_m", "[slab]");
-
-    // The closed cells formed by the box and the slab carry the torsion
-    // (Bredt, outer contour; the middle web carries no shear flow): the slab's
-    // thickness in steel units.
-    const double slab_t_steel = ts * concrete.G_Pa / steel.G_Pa;
-    // A beam has no cross-section distortion, shear lag or stud flexibility
-    // in torsion: an effective factor on Bredt's constant stands for them.
-    const double torsion_factor = get<double>(st, "torsion_factor", 1.0, "[steel]");
-    if (!(torsion_factor > 0 && torsion_factor <= 1))
-        fail(st.get("torsion_factor"), "[steel].torsion_factor must lie in (0, 1]");
-    const double J_closed = torsion_factor * calcClosedCellTorsion(
-        2 * sw * (hw + (tb_ + tt + ts) / 2), {2 * sw, 2 * sw, hw, hw}, {tb_, slab_t_steel, tw, tw});
+    in.concrete = readMaterial(sl, "[slab]");
+    in.slab_width_m = requirePositive(sl, "width_m", "[slab]");
+    if (in.slab_width_m < 2 * in.web_spacing_m)
+        fail(sl.get("width_m"), "[slab].width_m must reach over the outer webs");
+    in.slab_thickness_m = requirePositive(sl, "thickness_m", "[slab]");
 
     const toml::table& su = table(root, "studs");
     checkKeys(su, {"stiffness_N_m", "per_metre"}, "[studs]");
-    v.stud_stiffness_N_m = requirePositive(su, "stiffness_N_m", "[studs]");
-    const double k_stud = v.stud_stiffness_N_m * requirePositive(su, "per_metre", "[studs]");
+    in.stud_N_m = requirePositive(su, "stiffness_N_m", "[studs]");
+    in.studs_per_m = requirePositive(su, "per_metre", "[studs]");
 
     const toml::table& ba = table(root, "ballast");
     checkKeys(ba, {"E_Pa", "poisson", "density_kg_m3", "width_m", "depth_m"}, "[ballast]");
-    const Material ballast = readMaterial(ba, "[ballast]");
-    const double bw = requirePositive(ba, "width_m", "[ballast]");
-    const double bd = requirePositive(ba, "depth_m", "[ballast]");
+    in.ballast = readMaterial(ba, "[ballast]");
+    in.ballast_width_m = requirePositive(ba, "width_m", "[ballast]");
+    if (in.ballast_width_m > in.slab_width_m)
+        fail(ba.get("width_m"), "[ballast].width_m must not exceed the slab's width");
+    in.ballast_depth_m = requirePositive(ba, "depth_m", "[ballast]");
 
     const toml::table& lp = table(root, "lateral_panels");
     checkKeys(lp, {"E_Pa", "poisson", "density_kg_m3", "width_m", "height_m"}, "[lateral_panels]");
-    const Material panel = readMaterial(lp, "[lateral_panels]");
-    const double pw = requirePositive(lp, "width_m", "[lateral_panels]");
-    const double ph = requirePositive(lp, "height_m", "[lateral_panels]");
+    in.panel = readMaterial(lp, "[lateral_panels]");
+    in.panel_width_m = requirePositive(lp, "width_m", "[lateral_panels]");
+    in.panel_height_m = requirePositive(lp, "height_m", "[lateral_panels]");
 
     const toml::table& tr = table(root, "track");
     checkKeys(tr, {"track_centres_y_m", "rail_spacing_m", "rail_E_Pa", "rail_poisson",
@@ -145,132 +168,436 @@ ViaductModel ViaductReader::read() {
                    "rail_height_m", "pad_stiffness_N_m", "pad_lateral_stiffness_N_m",
                    "sleeper_mass_kg", "sleeper_spacing_m"},
               "[track]");
-    const std::vector<double> centres = getNumbers(tr, "track_centres_y_m", -1, "[track]");
-    if (centres.empty()) fail(&tr, "[track] needs track_centres_y_m = [y, ...]");
-    const double rs = requirePositive(tr, "rail_spacing_m", "[track]");
-    const double Er = requirePositive(tr, "rail_E_Pa", "[track]");
-    const Material rail{Er, Er / (2 * (1 + require<double>(tr, "rail_poisson", "[track]"))),
-                        requirePositive(tr, "rail_density_kg_m3", "[track]")};
-    const double rail_h = requirePositive(tr, "rail_height_m", "[track]");
-    const double k_pad = requirePositive(tr, "pad_stiffness_N_m", "[track]");
-    const double k_pad_lateral = requirePositive(tr, "pad_lateral_stiffness_N_m", "[track]");
-    const double sleeper = requirePositive(tr, "sleeper_mass_kg", "[track]");
-    const double sleeper_spacing = requirePositive(tr, "sleeper_spacing_m", "[track]");
-    for (double c : centres) {
-        v.rail_y_m.push_back(c + rs / 2);
-        v.rail_y_m.push_back(c - rs / 2);
+    in.track_centres_y_m = getNumbers(tr, "track_centres_y_m", -1, "[track]");
+    if (in.track_centres_y_m.empty()) fail(&tr, "[track] needs track_centres_y_m = [y, ...]");
+    in.rail_spacing_m = requirePositive(tr, "rail_spacing_m", "[track]");
+    for (double c : in.track_centres_y_m)
+        if (std::abs(c) + in.rail_spacing_m / 2 > in.ballast_width_m / 2)
+            fail(tr.get("track_centres_y_m"), "[track]: every rail must lie on the ballast");
+    in.rail = readMaterial(tr, "[track]", "rail_E_Pa", "rail_poisson", "rail_density_kg_m3");
+    in.rail_A_m2 = requirePositive(tr, "rail_A_m2", "[track]");
+    in.rail_Iy_m4 = requirePositive(tr, "rail_Iy_m4", "[track]");
+    in.rail_Iz_m4 = requirePositive(tr, "rail_Iz_m4", "[track]");
+    in.rail_J_m4 = requirePositive(tr, "rail_J_m4", "[track]");
+    in.rail_height_m = requirePositive(tr, "rail_height_m", "[track]");
+    in.pad_N_m = requirePositive(tr, "pad_stiffness_N_m", "[track]");
+    in.pad_lateral_N_m = requirePositive(tr, "pad_lateral_stiffness_N_m", "[track]");
+    in.sleeper_kg = requirePositive(tr, "sleeper_mass_kg", "[track]");
+    in.sleeper_spacing_m = requirePositive(tr, "sleeper_spacing_m", "[track]");
+    return in;
+}
+
+// Sorted, merged points with every interval longer than max_width split evenly.
+std::vector<double> calcMeshLine(std::vector<double> points, double max_width) {
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end(),
+                             [](double a, double b) { return std::abs(a - b) < 1e-6; }),
+                 points.end());
+    std::vector<double> line{points.front()};
+    for (size_t i = 1; i < points.size(); ++i) {
+        const double a = points[i - 1], b = points[i];
+        const int n = std::ceil((b - a) / max_width - 1e-9);
+        for (int k = 1; k <= n; ++k) line.push_back(a + (b - a) * k / n);
     }
+    return line;
+}
 
-    const int s_steel = addSection(m, "steel box", steel, sp.A_m2, sp.Iy_m4, sp.Iz_m4, J_closed,
-                                   2 * bb * tb_ / 3, 3 * hw * tw, steel_added);
-    const int s_slab = addSection(m, "slab", concrete, bs * ts, bs * ts * ts * ts / 12,
-                                  ts * bs * bs * bs / 12, bs * ts * ts * ts / 3, 5.0 / 6 * bs * ts,
-                                  5.0 / 6 * bs * ts, 0);
-    const int s_ballast = addSection(m, "ballast", ballast, bw * bd, bw * bd * bd * bd / 12,
-                                     bd * bw * bw * bw / 12, bw * bd * bd * bd / 3,
-                                     5.0 / 6 * bw * bd, 5.0 / 6 * bw * bd, 0);
-    const int s_panel = addSection(m, "lateral panel", panel, pw * ph, pw * ph * ph * ph / 12,
-                                   ph * pw * pw * pw / 12,
-                                   std::pow(std::min(pw, ph), 3) * std::max(pw, ph) / 3,
-                                   5.0 / 6 * pw * ph, 5.0 / 6 * pw * ph, 0);
-    const int s_rail = addSection(m, "rail", rail, require<double>(tr, "rail_A_m2", "[track]"),
-                                  requirePositive(tr, "rail_Iy_m4", "[track]"),
-                                  requirePositive(tr, "rail_Iz_m4", "[track]"),
-                                  requirePositive(tr, "rail_J_m4", "[track]"), 0, 0, 0);
+int findIndex(const std::vector<double>& line, double y) {
+    for (size_t i = 0; i < line.size(); ++i)
+        if (std::abs(line[i] - y) < 1e-6) return i;
+    return -1;
+}
 
-    // Heights: bearing line z = 0, interface z = depth.
-    const double z_slab_mid = depth + ts / 2, z_ballast_mid = depth + ts + bd / 2;
-    const double z_seat = depth + ts + bd, z_rail = z_seat + rail_h / 2;
-    const double dx = v.span_length_m / n;
-    auto beam = [&](int a, int b, int section, const Eigen::Vector3d& offset) {
+class ViaductBuilder {
+public:
+    ViaductBuilder(const ViaductInput& in, const std::string& source);
+    ViaductModel build();
+
+private:
+    // The node numbers of one station's cross-section.
+    struct Nodes {
+        // shell: the mesh lines (webs from the foot, a flange node, to the top)
+        std::vector<int> flange, slab;
+        std::array<std::vector<int>, 3> web;
+        // beam: the steel box's node on the bearing line and the slab's
+        int steel = -1, slab_node = -1;
+    };
+
+    int addNode(double x, double y, double z) {
+        m_.nodes_m.emplace_back(x, y, z);
+        return m_.nodes_m.size() - 1;
+    }
+    int addShellSection(const std::string& name, const Material& mat, double t) {
+        m_.shell_sections.push_back({name, mat.E_Pa, mat.poisson, mat.density_kg_m3, t});
+        return m_.shell_sections.size() - 1;
+    }
+    int addBeamSection(const std::string& name, const Material& mat, double A, double Iy, double Iz,
+                       double J, double shear_y, double shear_z) {
+        BeamSection s;
+        s.name = name;
+        s.E_Pa = mat.E_Pa;
+        s.G_Pa = mat.getG();
+        s.density_kg_m3 = mat.density_kg_m3;
+        s.A_m2 = A;
+        s.Iy_m4 = Iy;
+        s.Iz_m4 = Iz;
+        s.J_m4 = J;
+        s.shear_area_y_m2 = shear_y;
+        s.shear_area_z_m2 = shear_z;
+        m_.sections.push_back(s);
+        return m_.sections.size() - 1;
+    }
+    // A solid rectangle w x h (h along the section's "up").
+    int addRectangle(const std::string& name, const Material& mat, double w, double h) {
+        const double a = std::max(w, h), b = std::min(w, h);
+        return addBeamSection(name, mat, w * h, w * h * h * h / 12, h * w * w * w / 12,
+                              a * b * b * b * (1.0 / 3 - 0.21 * b / a * (1 - std::pow(b / a, 4) / 12)),
+                              5.0 / 6 * w * h, 5.0 / 6 * w * h);
+    }
+    void addBeam(int a, int b, int section, const Eigen::Vector3d& offset = Eigen::Vector3d::Zero()) {
         FeBeam e;
         e.node1 = a;
         e.node2 = b;
         e.section = section;
         e.offset1_m = e.offset2_m = offset;
-        m.beams.push_back(e);
-    };
-    const DofMask all{true, true, true, true, true, true};
-    // The slab shares the box's deflection, twist and lateral motion; its
-    // slip (ux) and its own rotation (ry) are free, so that composite action
-    // comes through the studs and vertical shear through the webs.
-    const DofMask slab_follows{false, true, true, true, false, true};
-    int previous = -1;  // index of the last station
-    for (int span = 0; span < v.spans; ++span) {
-        const double x0 = span * (v.span_length_m + v.pier_gap_m);
+        m_.beams.push_back(e);
+    }
+    void addRigid(int master, int slave) { m_.links.push_back({master, slave, true, {true, true, true, true, true, true}}); }
+
+    void makeShellSections();
+    void makeBeamSections();
+    void addShellGirder(ViaductStation& s, Nodes& nd, double tributary, int j);
+    void addBeamGirder(ViaductStation& s, Nodes& nd, double tributary);
+    void addTrack(ViaductStation& s, const Nodes& nd, double tributary);
+    void connectShellGirder(const Nodes& p, const Nodes& q);
+    void connectBeamGirder(const Nodes& p, const Nodes& q);
+    void connectOverPier(const ViaductStation& a, const Nodes& p, const ViaductStation& b, const Nodes& q);
+    void calcMasses();
+
+    const ViaductInput& in_;
+    ViaductModel v_;
+    FeModel& m_ = v_.fe;
+    double dx_ = 0;
+    std::vector<double> web_y_;  // A, B, C
+    double z_interface_ = 0, z_slab_ = 0, z_seat_ = 0, z_rail_ = 0;
+    int sec_panel_ = -1, sec_rail_ = -1;
+    // shell
+    std::vector<double> flange_y_, slab_y_, web_z_;  // mesh lines
+    int sec_flange_ = -1, sec_web_ = -1, sec_diaphragm_ = -1, sec_slab_ = -1, sec_top_flange_ = -1;
+    int sec_web_stiffener_ = -1, sec_flange_stiffener_ = -1, sec_frame_ = -1;
+    std::vector<int> sec_ballast_strip_;  // per slab node, -1 off the ballast
+    // beam
+    int sec_box_ = -1, sec_slab_beam_ = -1, sec_ballast_ = -1;
+    double box_centroid_z_ = 0;
+    std::vector<Nodes> nodes_;  // per station
+};
+
+ViaductBuilder::ViaductBuilder(const ViaductInput& in, const std::string& source) : in_(in) {
+    m_.source = source;
+    v_.name = in.name;
+    v_.spans = in.spans;
+    v_.span_length_m = in.span_length_m;
+    v_.pier_gap_m = in.pier_gap_m;
+    v_.web_spacing_m = in.web_spacing_m;
+    v_.stud_stiffness_N_m = in.stud_N_m;
+    for (double c : in.track_centres_y_m) {
+        v_.rail_y_m.push_back(c + in.rail_spacing_m / 2);
+        v_.rail_y_m.push_back(c - in.rail_spacing_m / 2);
+    }
+    dx_ = in.span_length_m / in.elements_per_span;
+    web_y_ = {in.web_spacing_m, 0, -in.web_spacing_m};
+    // z = 0 at the bottom flange's mid-plane (shell) or underside (beam).
+    const double z_bottom = in.shell ? in.bottom_flange_thickness_m / 2 : in.bottom_flange_thickness_m;
+    z_interface_ = z_bottom + in.web_height_m + in.top_flange_thickness_m;
+    z_slab_ = z_interface_ + in.slab_thickness_m / 2;
+    z_seat_ = z_interface_ + in.slab_thickness_m + in.ballast_depth_m;
+    z_rail_ = z_seat_ + in.rail_height_m / 2;
+    sec_panel_ = addRectangle("lateral panel", in.panel, in.panel_width_m, in.panel_height_m);
+    sec_rail_ = addBeamSection("rail", in.rail, in.rail_A_m2, in.rail_Iy_m4, in.rail_Iz_m4, in.rail_J_m4, 0, 0);
+    if (in.shell)
+        makeShellSections();
+    else
+        makeBeamSections();
+}
+
+void ViaductBuilder::makeShellSections() {
+    const double sw = in_.web_spacing_m, h = in_.max_shell_width_m;
+    flange_y_ = calcMeshLine({-sw, 0, sw}, h);
+    web_z_ = calcMeshLine({0, z_interface_ - in_.top_flange_thickness_m / 2}, h);
+    std::vector<double> slab_points{-in_.slab_width_m / 2, -sw, 0, sw, in_.slab_width_m / 2};
+    slab_points.insert(slab_points.end(), v_.rail_y_m.begin(), v_.rail_y_m.end());
+    slab_y_ = calcMeshLine(slab_points, h);
+    // The flange between the outer webs carries the whole flange, its
+    // overhangs included: the same area at the same height.
+    sec_flange_ = addShellSection("bottom flange", in_.steel,
+                                  in_.bottom_flange_thickness_m * in_.bottom_flange_width_m / (2 * sw));
+    sec_web_ = addShellSection("web", in_.steel, in_.web_thickness_m);
+    sec_diaphragm_ = addShellSection("end diaphragm", in_.steel, in_.end_diaphragm_thickness_m);
+    sec_slab_ = addShellSection("slab", in_.concrete, in_.slab_thickness_m);
+    sec_top_flange_ = addRectangle("top flange", in_.steel, in_.top_flange_width_m, in_.top_flange_thickness_m);
+    // Stiffeners: flats standing out of the web or the bottom flange, centred
+    // on it (on a web, a flat on each side, half as wide).
+    sec_web_stiffener_ = addRectangle("web stiffener", in_.steel, in_.stiffener_width_m, in_.stiffener_thickness_m);
+    sec_flange_stiffener_ = addRectangle("flange stiffener", in_.steel, in_.stiffener_thickness_m, in_.stiffener_width_m);
+    // Cross-frame diagonals are bars (radius of gyration 1 cm): axial stiffness, in effect.
+    const double A = in_.cross_frame_area_m2;
+    sec_frame_ = addBeamSection("cross-frame diagonal", in_.steel, A, A * 1e-4, A * 1e-4, 2e-4 * A, 0, 0);
+    // Ballast: a strip over each slab node, as wide as the node's share of the ballast.
+    const double half = in_.ballast_width_m / 2;
+    for (size_t i = 0; i < slab_y_.size(); ++i) {
+        const double lo = i > 0 ? (slab_y_[i - 1] + slab_y_[i]) / 2 : slab_y_[i];
+        const double hi = i + 1 < slab_y_.size() ? (slab_y_[i] + slab_y_[i + 1]) / 2 : slab_y_[i];
+        const double w = std::min(hi, half) - std::max(lo, -half);
+        sec_ballast_strip_.push_back(
+            w > 1e-6 ? addRectangle("ballast strip " + std::to_string(i), in_.ballast, w, in_.ballast_depth_m) : -1);
+    }
+}
+
+void ViaductBuilder::makeBeamSections() {
+    // Steel twin-cell box: three webs, bottom flange, a top flange on each web.
+    const double sw = in_.web_spacing_m, hw = in_.web_height_m, tw = in_.web_thickness_m;
+    const double bb = in_.bottom_flange_width_m, tb = in_.bottom_flange_thickness_m;
+    const double bt = in_.top_flange_width_m, tt = in_.top_flange_thickness_m, ts = in_.slab_thickness_m;
+    std::vector<Rectangle> plates{{0, tb / 2, bb, tb}};
+    for (double y : web_y_) {
+        plates.push_back({y, tb + hw / 2, tw, hw});
+        plates.push_back({y, tb + hw + tt / 2, bt, tt});
+    }
+    const SectionProperties sp = calcSectionProperties(plates);
+    box_centroid_z_ = sp.z_m;
+    // The closed cells formed by the box and the slab carry the torsion
+    // (Bredt, outer contour; the middle web carries no shear flow): the slab's
+    // thickness in steel units.
+    const double slab_t_steel = ts * in_.concrete.getG() / in_.steel.getG();
+    const double J = in_.torsion_factor *
+                     calcClosedCellTorsion(2 * sw * (hw + (tb + tt + ts) / 2), {2 * sw, 2 * sw, hw, hw},
+                                           {tb, slab_t_steel, tw, tw});
+    sec_box_ = addBeamSection("steel box", in_.steel, sp.A_m2, sp.Iy_m4, sp.Iz_m4, J, 2 * bb * tb / 3, 3 * hw * tw);
+    m_.sections[sec_box_].added_mass_kg_m = in_.steel_added_kg_m;
+    const double bs = in_.slab_width_m;
+    sec_slab_beam_ = addBeamSection("slab", in_.concrete, bs * ts, bs * ts * ts * ts / 12, ts * bs * bs * bs / 12,
+                                    bs * ts * ts * ts / 3, 5.0 / 6 * bs * ts, 5.0 / 6 * bs * ts);
+    const double bw = in_.ballast_width_m, bd = in_.ballast_depth_m;
+    sec_ballast_ = addBeamSection("ballast", in_.ballast, bw * bd, bw * bd * bd * bd / 12, bd * bw * bw * bw / 12,
+                                  bw * bd * bd * bd / 3, 5.0 / 6 * bw * bd, 5.0 / 6 * bw * bd);
+}
+
+void ViaductBuilder::addShellGirder(ViaductStation& s, Nodes& nd, double tributary, int j) {
+    for (double y : flange_y_) nd.flange.push_back(addNode(s.x_m, y, 0));
+    for (double y : slab_y_) nd.slab.push_back(addNode(s.x_m, y, z_slab_));
+    std::vector<int> steel = nd.flange;
+    const double k_stud = in_.stud_N_m * in_.studs_per_m * tributary / 3;  // a third over each web
+    for (int g = 0; g < 3; ++g) {
+        nd.web[g].push_back(nd.flange[findIndex(flange_y_, web_y_[g])]);
+        for (size_t k = 1; k < web_z_.size(); ++k) {
+            nd.web[g].push_back(addNode(s.x_m, web_y_[g], web_z_[k]));
+            steel.push_back(nd.web[g].back());
+        }
+        s.girder[g] = nd.web[g].front();
+        // The web top follows the slab over it in uy, uz, rx (the slab bears on
+        // the top flange and the studs hold it against lifting and rolling);
+        // the slip ux goes through the studs, to the slab's underside.
+        const int top = nd.web[g].back(), over = nd.slab[findIndex(slab_y_, web_y_[g])];
+        m_.links.push_back({over, top, true, {false, true, true, true, false, false}});
+        const int underside = addNode(s.x_m, web_y_[g], z_interface_);
+        addRigid(over, underside);
+        m_.springs.push_back({top, underside, {k_stud, 0, 0, 0, 0, 0}});
+        s.stud_steel[g] = top;
+        s.stud_slab[g] = underside;
+    }
+    // Diaphragms, gussets, bolts and paint, spread over the steel nodes.
+    if (in_.steel_added_kg_m > 0)
+        for (int node : steel)
+            m_.masses.push_back({node, in_.steel_added_kg_m * tributary / steel.size(), Eigen::Vector3d::Zero()});
+    s.box = s.deck = steel;
+    for (size_t i = 0; i < slab_y_.size(); ++i) {
+        if (std::abs(slab_y_[i]) <= in_.web_spacing_m + 1e-6) s.box.push_back(nd.slab[i]);
+        s.deck.push_back(nd.slab[i]);
+    }
+    if (j == 0 || j == in_.elements_per_span) {
+        // Over the bearings a plate closes each cell, one shell per web panel.
+        for (int g = 0; g < 2; ++g)
+            for (size_t k = 0; k + 1 < web_z_.size(); ++k)
+                m_.shells.push_back({{nd.web[g][k], nd.web[g + 1][k], nd.web[g + 1][k + 1], nd.web[g][k + 1]},
+                                     sec_diaphragm_});
+        return;
+    }
+    // Cross-frames at the stations nearest to their spacing: vertical
+    // stiffeners on the webs, a transverse one on the flange, X-bracing in
+    // both cells (each diagonal from a web's foot to the next web's top).
+    if (j % std::max(1L, std::lround(in_.cross_frame_spacing_m / dx_)) != 0) return;
+    for (int g = 0; g < 3; ++g)
+        for (size_t k = 0; k + 1 < web_z_.size(); ++k) {
+            addBeam(nd.web[g][k], nd.web[g][k + 1], sec_web_stiffener_);
+            m_.beams.back().up = Eigen::Vector3d::UnitX();
+        }
+    for (size_t i = 0; i + 1 < flange_y_.size(); ++i) addBeam(nd.flange[i], nd.flange[i + 1], sec_flange_stiffener_);
+    for (int g = 0; g < 2; ++g) {
+        addBeam(nd.web[g].front(), nd.web[g + 1].back(), sec_frame_);
+        addBeam(nd.web[g + 1].front(), nd.web[g].back(), sec_frame_);
+    }
+}
+
+void ViaductBuilder::addBeamGirder(ViaductStation& s, Nodes& nd, double tributary) {
+    // The box as one beam on the bearing line; the slab's node follows it in
+    // deflection, twist and lateral motion, its slip (ux) through the studs
+    // and its own rotation ry free, so that vertical shear goes through the webs.
+    nd.steel = addNode(s.x_m, 0, 0);
+    const int interface = addNode(s.x_m, 0, z_interface_);
+    nd.slab_node = addNode(s.x_m, 0, z_interface_);
+    addRigid(nd.steel, interface);
+    m_.links.push_back({nd.steel, nd.slab_node, true, {false, true, true, true, false, true}});
+    m_.springs.push_back({interface, nd.slab_node, {in_.stud_N_m * in_.studs_per_m * tributary, 0, 0, 0, 0, 0}});
+    // The sensor points: the bottom flange under each web, rigid with the box.
+    for (int g = 0; g < 3; ++g) {
+        s.girder[g] = addNode(s.x_m, web_y_[g], in_.bottom_flange_thickness_m / 2);
+        addRigid(nd.steel, s.girder[g]);
+        s.stud_steel[g] = interface;
+        s.stud_slab[g] = nd.slab_node;
+    }
+    s.box = s.deck = {s.girder[0], s.girder[1], s.girder[2], nd.slab_node};
+}
+
+// Rails on pads over sleeper seats; a seat moves with the deck under it.
+void ViaductBuilder::addTrack(ViaductStation& s, const Nodes& nd, double tributary) {
+    for (double y : v_.rail_y_m) {
+        const int seat = addNode(s.x_m, y, z_seat_);
+        const int r = addNode(s.x_m, y, z_rail_);
+        addRigid(in_.shell ? nd.slab[findIndex(slab_y_, y)] : nd.steel, seat);
+        // Half a sleeper per rail seat.
+        m_.masses.push_back({seat, 0.5 * in_.sleeper_kg * tributary / in_.sleeper_spacing_m, Eigen::Vector3d::Zero()});
+        const double kp = in_.pad_N_m * tributary / in_.sleeper_spacing_m;
+        const double kl = in_.pad_lateral_N_m * tributary / in_.sleeper_spacing_m;
+        // The rail's roll is held by its fastenings: a rotational pad over the rail foot.
+        m_.springs.push_back({seat, r, {kl, kl, kp, kp * 0.15 * 0.15 / 4, 0, 0}});
+        s.seats.push_back(seat);
+        s.rails.push_back(r);
+    }
+}
+
+void ViaductBuilder::connectShellGirder(const Nodes& p, const Nodes& q) {
+    for (size_t i = 0; i + 1 < flange_y_.size(); ++i) {
+        m_.shells.push_back({{p.flange[i], q.flange[i], q.flange[i + 1], p.flange[i + 1]}, sec_flange_});
+        if (findIndex(web_y_, flange_y_[i]) < 0) addBeam(p.flange[i], q.flange[i], sec_flange_stiffener_);
+    }
+    for (int g = 0; g < 3; ++g) {
+        for (size_t k = 0; k + 1 < web_z_.size(); ++k)
+            m_.shells.push_back({{p.web[g][k], q.web[g][k], q.web[g][k + 1], p.web[g][k + 1]}, sec_web_});
+        for (size_t k = 1; k + 1 < web_z_.size(); ++k) addBeam(p.web[g][k], q.web[g][k], sec_web_stiffener_);
+        addBeam(p.web[g].back(), q.web[g].back(), sec_top_flange_);
+    }
+    for (size_t i = 0; i + 1 < slab_y_.size(); ++i)
+        m_.shells.push_back({{p.slab[i], q.slab[i], q.slab[i + 1], p.slab[i + 1]}, sec_slab_});
+    const double up = in_.slab_thickness_m / 2 + in_.panel_height_m / 2;
+    addBeam(p.slab.front(), q.slab.front(), sec_panel_, {0, in_.panel_width_m / 2, up});
+    addBeam(p.slab.back(), q.slab.back(), sec_panel_, {0, -in_.panel_width_m / 2, up});
+}
+
+void ViaductBuilder::connectBeamGirder(const Nodes& p, const Nodes& q) {
+    addBeam(p.steel, q.steel, sec_box_, {0, 0, box_centroid_z_});
+    addBeam(p.slab_node, q.slab_node, sec_slab_beam_, {0, 0, in_.slab_thickness_m / 2});
+    const double y = in_.slab_width_m / 2 - in_.panel_width_m / 2;
+    const double up = in_.slab_thickness_m + in_.panel_height_m / 2;
+    addBeam(p.slab_node, q.slab_node, sec_panel_, {0, y, up});
+    addBeam(p.slab_node, q.slab_node, sec_panel_, {0, -y, up});
+}
+
+// The ballast and the rails, within a span and on over the piers.
+void ViaductBuilder::connectOverPier(const ViaductStation& a, const Nodes& p, const ViaductStation& b, const Nodes& q) {
+    if (in_.shell) {
+        const double up = in_.slab_thickness_m / 2 + in_.ballast_depth_m / 2;
+        for (size_t i = 0; i < slab_y_.size(); ++i)
+            if (sec_ballast_strip_[i] >= 0) addBeam(p.slab[i], q.slab[i], sec_ballast_strip_[i], {0, 0, up});
+    } else {
+        addBeam(p.slab_node, q.slab_node, sec_ballast_, {0, 0, in_.slab_thickness_m + in_.ballast_depth_m / 2});
+    }
+    for (size_t r = 0; r < a.rails.size(); ++r) addBeam(a.rails[r], b.rails[r], sec_rail_);
+}
+
+ViaductModel ViaductBuilder::build() {
+    const int n = in_.elements_per_span;
+    for (int span = 0; span < in_.spans; ++span)
         for (int j = 0; j <= n; ++j) {
             ViaductStation s;
             s.span = span;
-            s.x_m = x0 + j * dx;
-            const double tributary = (j == 0 || j == n) ? dx / 2 : dx;
-            s.steel = addNode(m, s.x_m, 0, 0);
-            s.interface = addNode(m, s.x_m, 0, depth);
-            s.slab = addNode(m, s.x_m, 0, depth);
-            m.links.push_back({s.steel, s.interface, true, all});
-            m.links.push_back({s.steel, s.slab, true, slab_follows});
-            m.springs.push_back({s.interface, s.slab, {k_stud * tributary, 0, 0, 0, 0, 0}});
-            for (double y : v.rail_y_m) {
-                const int seat = addNode(m, s.x_m, y, z_seat);
-                const int r = addNode(m, s.x_m, y, z_rail);
-                m.links.push_back({s.steel, seat, true, all});
-                // Half a sleeper per rail seat.
-                m.masses.push_back({seat, 0.5 * sleeper * tributary / sleeper_spacing,
-                                    Eigen::Vector3d::Zero()});
-                const double kp = k_pad * tributary / sleeper_spacing;
-                const double kl = k_pad_lateral * tributary / sleeper_spacing;
-                // The rail's roll is held by its fastenings: a rotational pad over the rail foot.
-                m.springs.push_back({seat, r, {kl, kl, kp, kp * 0.15 * 0.15 / 4, 0, 0}});
-                s.seats.push_back(seat);
-                s.rails.push_back(r);
-            }
+            s.x_m = span * (in_.span_length_m + in_.pier_gap_m) + j * dx_;
+            const double tributary = (j == 0 || j == n) ? dx_ / 2 : dx_;
+            Nodes nd;
+            if (in_.shell)
+                addShellGirder(s, nd, tributary, j);
+            else
+                addBeamGirder(s, nd, tributary);
+            addTrack(s, nd, tributary);
+            // Bearings: under the outer webs (shell) or on the box's line
+            // (beam, holding its twist); longitudinal at the fixed end only.
             if (j == 0 || j == n) {
-                const bool fixed_end = fixed == "paired" ? (span % 2 == 0) == (j == n) : j == 0;
-                m.supports.push_back({s.steel, {fixed_end, true, true, true, false, false}});
+                const bool fixed_end = in_.paired_bearings ? (span % 2 == 0) == (j == n) : j == 0;
+                if (in_.shell)
+                    for (int g : {0, 2}) m_.supports.push_back({s.girder[g], {fixed_end, true, true, false, false, false}});
+                else
+                    m_.supports.push_back({nd.steel, {fixed_end, true, true, true, false, false}});
             }
-            if (previous >= 0) {
-                const ViaductStation& p = v.stations[previous];
-                if (p.span == span) {
-                    beam(p.steel, s.steel, s_steel, {0, 0, sp.z_m});
-                    beam(p.slab, s.slab, s_slab, {0, 0, z_slab_mid - depth});
-                    for (double y : {bs / 2 - pw / 2, -bs / 2 + pw / 2})
-                        beam(p.slab, s.slab, s_panel, {0, y, ts + ph / 2});
+            if (!v_.stations.empty()) {
+                if (j > 0) {
+                    if (in_.shell)
+                        connectShellGirder(nodes_.back(), nd);
+                    else
+                        connectBeamGirder(nodes_.back(), nd);
                 }
-                // Ballast and rails run on over the piers.
-                beam(p.slab, s.slab, s_ballast, {0, 0, z_ballast_mid - depth});
-                for (size_t r = 0; r < s.rails.size(); ++r)
-                    beam(p.rails[r], s.rails[r], s_rail, {0, 0, 0});
+                connectOverPier(v_.stations.back(), nodes_.back(), s, nd);
             }
-            v.stations.push_back(s);
-            previous = v.stations.size() - 1;
+            v_.stations.push_back(s);
+            nodes_.push_back(nd);
         }
+    // At the abutments the rails are held longitudinally (continuous welded
+    // rail), and in the beam model the ballast too (the study's Fig. 11).
+    for (size_t k : {size_t(0), v_.stations.size() - 1}) {
+        for (int r : v_.stations[k].rails) m_.supports.push_back({r, {true, false, false, false, false, false}});
+        if (!in_.shell) m_.supports.push_back({nodes_[k].slab_node, {true, false, false, false, false, false}});
     }
-    // At the abutments the ballast and the rails are held longitudinally (the study's Fig. 11).
-    for (const ViaductStation* s : {&v.stations.front(), &v.stations.back()}) {
-        m.supports.push_back({s->slab, {true, false, false, false, false, false}});
-        for (int r : s->rails) m.supports.push_back({r, {true, false, false, false, false, false}});
-    }
+    calcMasses();
+    return std::move(v_);
+}
 
-    // Mass per span: its beams, half of the gap elements at each end, its point masses.
-    v.span_mass_kg.assign(v.spans, 0);
-    std::vector<int> span_of(m.nodes_m.size(), -1);
-    for (const ViaductStation& s : v.stations) {
-        span_of[s.steel] = span_of[s.slab] = s.span;
-        for (int r : s.rails) span_of[r] = s.span;
-        for (int r : s.seats) span_of[r] = s.span;
+// Mass per span: each element's mass shared by its ends (offsets included),
+// counted in the span it stands on (so a pier gap's elements go half and
+// half); and the deck section's centre of mass and radius of gyration about
+// it (beams add their sections' own polar inertia), for reading mode shapes.
+void ViaductBuilder::calcMasses() {
+    v_.span_mass_kg.assign(in_.spans, 0);
+    const double period = in_.span_length_m + in_.pier_gap_m;
+    double total = 0, first_z = 0, second = 0;  // sums of m, m z, m (y^2 + z^2)
+    auto addMass = [&](const Eigen::Vector3d& x, double mass) {
+        v_.span_mass_kg[std::min(in_.spans - 1, static_cast<int>(x.x() / period))] += mass;
+        total += mass;
+        first_z += mass * x.z();
+        second += mass * (x.y() * x.y() + x.z() * x.z());
+    };
+    for (const FeBeam& b : m_.beams) {
+        const BeamSection& sec = m_.sections[b.section];
+        const Eigen::Vector3d x1 = m_.nodes_m[b.node1] + b.offset1_m, x2 = m_.nodes_m[b.node2] + b.offset2_m;
+        const double L = (x2 - x1).norm();
+        const double mass = (sec.density_kg_m3 * sec.A_m2 + sec.added_mass_kg_m) * L;
+        addMass(x1, mass / 2);
+        addMass(x2, mass / 2);
+        second += sec.density_kg_m3 * (sec.Iy_m4 + sec.Iz_m4) * L;
     }
-    for (const FeBeam& b : m.beams) {
-        const BeamSection& sec = m.sections[b.section];
-        const double mass = (sec.density_kg_m3 * sec.A_m2 + sec.added_mass_kg_m) *
-                            (m.nodes_m[b.node2] - m.nodes_m[b.node1]).norm();
-        v.span_mass_kg[span_of[b.node1]] += mass / 2;
-        v.span_mass_kg[span_of[b.node2]] += mass / 2;
+    for (const FeShell& sh : m_.shells) {
+        const ShellSection& sec = m_.shell_sections[sh.section];
+        const Eigen::Vector3d* x[4];
+        for (int i = 0; i < 4; ++i) x[i] = &m_.nodes_m[sh.nodes[i]];
+        const double area = 0.5 * ((*x[2] - *x[0]).cross(*x[3] - *x[1])).norm();
+        for (int i = 0; i < 4; ++i) addMass(*x[i], sec.density_kg_m3 * sec.thickness_m * area / 4);
     }
-    for (const FePointMass& p : m.masses) v.span_mass_kg[span_of[p.node]] += p.mass_kg;
-    return v;
+    for (const FePointMass& p : m_.masses) addMass(m_.nodes_m[p.node], p.mass_kg);
+    v_.mass_centre_z_m = first_z / total;
+    v_.radius_of_gyration_m = std::sqrt(second / total - v_.mass_centre_z_m * v_.mass_centre_z_m);
 }
 
 }  // namespace
 
-ViaductModel readViaductModel(const std::string& path) { return ViaductReader(path).read(); }
+ViaductModel readViaductModel(const std::string& path) {
+    return ViaductBuilder(ViaductReader(path).read(), path).build();
+}
 
 }  // namespace tb

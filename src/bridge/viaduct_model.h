@@ -3,15 +3,17 @@
 // supported steel-concrete spans whose ballast and rails run on over the
 // piers. Layout of the generated model in docs/bridge.md.
 //
-// Per station along a span: the steel box as a beam on the bearing line
-// (node S, at the bottom of the steel); the slab's interface node C follows
-// S rigidly except in ux, and a stud spring carries the slip between C and
-// the steel's top (node I); slab, ballast and lateral panels are beams on C
-// with offsets; four rails on pads over sleeper seats (nodes T, rigid to S).
+// Two representations of the steel box (key girder_model): "shell", its
+// webs and bottom flange as shells, cross-frames as bars, the slab as shells
+// tied to the web tops through stud springs; or "beam", one Timoshenko beam
+// on the bearing line with the slab, ballast and panels as beams on offsets.
+// In both the ballast and the four rails, on pads over sleeper seats, run on
+// over the piers.
 #pragma once
 
 #include "bridge/fe_model.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -20,8 +22,13 @@ namespace tb {
 struct ViaductStation {
     int span;          // 0-based
     double x_m;        // along the viaduct, from the first abutment
-    int steel, interface, slab;  // nodes S, I, C
+    // Per girder A, B, C (webs at y = +s, 0, -s): the bottom flange under the
+    // web (the sensor points), and the two ends of the stud line over it,
+    // on the steel and on the slab.
+    std::array<int, 3> girder, stud_steel, stud_slab;
     std::vector<int> seats, rails;  // per rail
+    // The section's nodes: the closed cells (steel box, slab over it), the whole deck.
+    std::vector<int> box, deck;
 };
 
 struct ViaductModel {
@@ -29,7 +36,9 @@ struct ViaductModel {
     FeModel fe;
     int spans = 0;
     double span_length_m = 0, pier_gap_m = 0, web_spacing_m = 0;
-    double bottom_flange_z_m = 0;   // mid-thickness, above the bearing line
+    // The deck section's centre of mass above the bottom flange's mid-plane,
+    // and its radius of gyration about the x axis through it.
+    double mass_centre_z_m = 0, radius_of_gyration_m = 0;
     double stud_stiffness_N_m = 0;  // one stud
     double strain_gauge_m = 1.0;    // SOFO gauge length
     std::vector<double> rail_y_m;

@@ -147,19 +147,18 @@ TEST_F(ViaductModalBridge, RailShapesAndSensorsComeFromTheFeModes) {
     const Eigen::MatrixXd& full = *full_;
     ASSERT_EQ(b.rail_lines.size(), 4u);
     const int per_span = v.stations.size() / v.spans;
-    // 2B08Z: the middle web at midspan of span 2 is the box centreline at station 23.
-    const ViaductStation& mid2 = v.stations[per_span + 23];
-    EXPECT_LT((b.findOutput("2B08Z").row - full.row(6 * mid2.steel + 2)).norm(),
-              1e-12 * full.row(6 * mid2.steel + 2).norm());
-    // 2C08Z adds the twist times the web's lever (girder C at y = -s).
-    EXPECT_LT((b.findOutput("2C08Z").row - full.row(6 * mid2.steel + 2) +
-               v.web_spacing_m * full.row(6 * mid2.steel + 3)).norm(),
-              1e-12 * full.row(6 * mid2.steel + 2).norm());
-    EXPECT_EQ(b.rail_lines[2].vertical_m.row(per_span + 23), full.row(6 * mid2.rails[2] + 2));
-    // 2A08Y: lateral at the bottom flange.
-    EXPECT_LT((b.findOutput("2A08Y").row - full.row(6 * mid2.steel + 1) +
-               v.bottom_flange_z_m * full.row(6 * mid2.steel + 3)).norm(),
-              1e-12 * full.row(6 * mid2.steel + 1).norm());
+    // 2B08Z: the bottom flange under the middle web at midspan of span 2, a
+    // station (an even number of elements per span).
+    const ViaductStation& mid2 = v.stations[per_span + (per_span - 1) / 2];
+    EXPECT_NEAR(mid2.x_m - v.stations[per_span].x_m, 23.0, 1e-9);
+    auto expectRow = [&](const char* name, int node, int dof) {
+        EXPECT_LT((b.findOutput(name).row - full.row(6 * node + dof)).norm(),
+                  1e-12 * full.row(6 * node + dof).norm()) << name;
+    };
+    expectRow("2B08Z", mid2.girder[1], 2);
+    expectRow("2C08Z", mid2.girder[2], 2);
+    expectRow("2A08Y", mid2.girder[0], 1);
+    EXPECT_EQ(b.rail_lines[2].vertical_m.row(per_span + (per_span - 1) / 2), full.row(6 * mid2.rails[2] + 2));
     EXPECT_EQ(b.outputs.size(), 7u * 3 * 15 * 2 + 7 + 7 * 2);  // sensors Z and Y, gauges, studs
 }
 
@@ -214,13 +213,17 @@ TEST_F(ViaductModalBridge, StrainAndStudRowsMatchTheirDefinitions) {
     const ModalBridge& b = *b_;
     const Eigen::MatrixXd& full = *full_;
     const int per_span = v.stations.size() / v.spans;
-    // Span 2's quarter point is 11.5 m: stations 11 and 12 (1 m apart), gauge 11.0-12.0 m.
-    const ViaductStation& a = v.stations[per_span + 11];
-    const ViaductStation& c = v.stations[per_span + 12];
-    auto ux = [&](const ViaductStation& s) {
-        return Eigen::RowVectorXd(full.row(6 * s.steel) + v.bottom_flange_z_m * full.row(6 * s.steel + 4));
+    // The gauge's ends, 11.0 and 12.0 m from span 2's start (its quarter
+    // point, 11.5 m, in the middle), between their neighbouring stations.
+    const double dx = 46.0 / (per_span - 1);
+    auto ux = [&](double x) {
+        const int j = static_cast<int>(x / dx);
+        const double t = x / dx - j;
+        const ViaductStation& p = v.stations[per_span + j];
+        const ViaductStation& q = v.stations[per_span + j + 1];
+        return Eigen::RowVectorXd((1 - t) * full.row(6 * p.girder[1]) + t * full.row(6 * q.girder[1]));
     };
-    const Eigen::RowVectorXd strain = (ux(c) - ux(a)) / 1.0;
+    const Eigen::RowVectorXd strain = (ux(12.0) - ux(11.0)) / 1.0;
     EXPECT_LT((b.findOutput("2S16").row - strain).norm(), 1e-9 * strain.norm());
     // In a first bending mode the bottom flange at a quarter span is stretched
     // when the span sags (uz < 0 at midspan): take the mode that moves span 2 most.
@@ -228,7 +231,7 @@ TEST_F(ViaductModalBridge, StrainAndStudRowsMatchTheirDefinitions) {
     b.findOutput("2B08Z").row.cwiseAbs().maxCoeff(&k);
     EXPECT_LT(b.findOutput("2B08Z").row[k] * b.findOutput("2S16").row[k], 0);
     const ViaductStation& bearing = v.stations[per_span];
-    const Eigen::RowVectorXd slip = full.row(6 * bearing.slab) - full.row(6 * bearing.interface);
+    const Eigen::RowVectorXd slip = full.row(6 * bearing.stud_slab[1]) - full.row(6 * bearing.stud_steel[1]);
     EXPECT_LT((b.findOutput("stud_2_bearing").row - 450e6 * slip).norm(), 1e-9 * 450e6 * slip.norm());
 }
 

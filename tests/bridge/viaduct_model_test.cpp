@@ -5,18 +5,24 @@
 #include "bridge/fe_assembly.h"
 #include "bridge/modal_solver.h"
 #include "bridge/viaduct_mode_shapes.h"
+#include "io/input_error.h"
 #include "test_paths.h"
 
 #include <Eigen/SparseCholesky>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 
 namespace tb {
 namespace {
 
 const std::string kSesia = test::getSourcePath("bridge/sesia/sesia.toml");
+// The same viaduct with its steel box in shells.
+const std::string kSesiaShell = test::getSourcePath("bridge/sesia/sesia-shell.toml");
 
 // Independent dofs q that best reproduce full nodal displacements u = T q.
 Eigen::VectorXd solveLeastSquares(const Eigen::SparseMatrix<double>& T, const Eigen::VectorXd& u) {
@@ -26,65 +32,73 @@ Eigen::VectorXd solveLeastSquares(const Eigen::SparseMatrix<double>& T, const Ei
 }
 
 TEST(ViaductModel, MassPerSpanIsTheStudys) {
-    const ViaductModel v = readViaductModel(kSesia);
-    ASSERT_EQ(v.span_mass_kg.size(), 7u);
-    for (double m : v.span_mass_kg) EXPECT_NEAR(m / 1380e3, 1, 0.01) << m;  // "about 1380 t"
-    // The FE mass matrix carries the same mass: rigid vertical translation of everything.
-    const int n = v.fe.getDofCount();
-    Eigen::VectorXd uz = Eigen::VectorXd::Zero(n);
-    for (int i = 2; i < n; i += 6) uz[i] = 1;
-    FeModel free = v.fe;
-    free.supports.clear();
-    const FeSystem all = assembleFeSystem(free);
-    // Independent dofs of the unsupported model: map the rigid translation through T.
-    const Eigen::VectorXd q = solveLeastSquares(all.T, uz);
-    double total = 0;
-    for (double m : v.span_mass_kg) total += m;
-    EXPECT_NEAR(q.dot(all.M * q) / total, 1, 1e-9);
+    for (const std::string& file : {kSesia, kSesiaShell}) {
+        SCOPED_TRACE(file);
+        const ViaductModel v = readViaductModel(file);
+        ASSERT_EQ(v.span_mass_kg.size(), 7u);
+        for (double m : v.span_mass_kg) EXPECT_NEAR(m / 1380e3, 1, 0.01) << m;  // "about 1380 t"
+        // The FE mass matrix carries the same mass: rigid vertical translation of everything.
+        const int n = v.fe.getDofCount();
+        Eigen::VectorXd uz = Eigen::VectorXd::Zero(n);
+        for (int i = 2; i < n; i += 6) uz[i] = 1;
+        FeModel free = v.fe;
+        free.supports.clear();
+        const FeSystem all = assembleFeSystem(free);
+        // Independent dofs of the unsupported model: map the rigid translation through T.
+        const Eigen::VectorXd q = solveLeastSquares(all.T, uz);
+        double total = 0;
+        for (double m : v.span_mass_kg) total += m;
+        EXPECT_NEAR(q.dot(all.M * q) / total, 1, 1e-9);
+    }
 }
 
-// Builds a shape whose box centreline moves as given per span (order n
-// half-waves, amplitude a_s, in dof `component` of the box nodes S, which
-// are independent) and reads it back.
+// Builds a shape in which every section moves as a rigid body, per span
+// order n half-waves of amplitude a_s in one motion (0 deflection, 1 twist,
+// 2 lateral at the centre of mass), and reads it back.
 ViaductModeShape readSyntheticShape(const ViaductModel& v, const FeSystem& sys, int order,
-                                    const std::vector<double>& a, int component) {
-    // Column of each independent dof: its row in T holds a single 1.
-    std::vector<int> count(sys.T.rows(), 0), column(sys.T.rows(), -1);
-    for (int j = 0; j < sys.T.outerSize(); ++j)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(sys.T, j); it; ++it) {
-            ++count[it.row()];
-            column[it.row()] = j;
-        }
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(sys.T.cols());
+                                    const std::vector<double>& a, int motion) {
     const int per_span = v.stations.size() / v.spans;
-    for (size_t k = 0; k < v.stations.size(); ++k) {
-        const ViaductStation& s = v.stations[k];
-        const int row = 6 * s.steel + component;
-        if (count[row] != 1) continue;  // held by a bearing
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(v.fe.getDofCount());
+    for (size_t node = 0; node < v.fe.nodes_m.size(); ++node) {
+        const Eigen::Vector3d& x = v.fe.nodes_m[node];
+        // The station at this node's x, if any (every node of the viaduct stands on one).
+        size_t k = 0;
+        while (k + 1 < v.stations.size() && std::abs(v.stations[k].x_m - x.x()) > 1e-9) ++k;
+        EXPECT_NEAR(v.stations[k].x_m, x.x(), 1e-9);
         const double xi = double(k % per_span) / (per_span - 1);
-        q[column[row]] = a[s.span] * std::sin(order * M_PI * xi);
+        const double c = a[v.stations[k].span] * std::sin(order * M_PI * xi);
+        if (motion == 0) u[6 * node + 2] = c;
+        if (motion == 1) {
+            u[6 * node + 1] = -c * (x.z() - v.mass_centre_z_m);
+            u[6 * node + 2] = c * x.y();
+            u[6 * node + 3] = c;
+        }
+        if (motion == 2) u[6 * node + 1] = c;
     }
-    return classifyViaductMode(v, sys, q);
+    return classifyViaductMode(v, sys, solveLeastSquares(sys.T, u));
 }
 
 TEST(ViaductModeShapes, SymmetryIsMirrorImageAboutThePiers) {
-    const ViaductModel v = readViaductModel(kSesia);
-    const FeSystem sys = assembleFeSystem(v.fe);
-    const std::vector<double> same{1, 1, 1, 1, 1, 1, 1}, alternating{1, -1, 1, -1, 1, -1, 1};
-    ViaductModeShape s = readSyntheticShape(v, sys, 1, same, 2);
-    EXPECT_EQ(s.kind, "vertical bending");
-    EXPECT_EQ(s.order, 1);
-    EXPECT_NEAR(calcSpans123Phase(s), 1, 1e-6);  // first bending, spans in phase: symmetrical
-    s = readSyntheticShape(v, sys, 1, alternating, 2);
-    EXPECT_NEAR(calcSpans123Phase(s), -1, 1e-6);
-    s = readSyntheticShape(v, sys, 2, alternating, 2);
-    EXPECT_EQ(s.order, 2);
-    EXPECT_NEAR(calcSpans123Phase(s), 1, 1e-6);  // second bending: mirror images alternate in sign
-    s = readSyntheticShape(v, sys, 1, same, 3);
-    EXPECT_EQ(s.kind, "torsion");
-    s = readSyntheticShape(v, sys, 3, same, 1);
-    EXPECT_EQ(s.kind, "lateral bending");
-    EXPECT_EQ(s.order, 3);
+    for (const std::string& file : {kSesia, kSesiaShell}) {
+        SCOPED_TRACE(file);
+        const ViaductModel v = readViaductModel(file);
+        const FeSystem sys = assembleFeSystem(v.fe);
+        const std::vector<double> same{1, 1, 1, 1, 1, 1, 1}, alternating{1, -1, 1, -1, 1, -1, 1};
+        ViaductModeShape s = readSyntheticShape(v, sys, 1, same, 0);
+        EXPECT_EQ(s.kind, "vertical bending");
+        EXPECT_EQ(s.order, 1);
+        EXPECT_NEAR(calcSpans123Phase(s), 1, 1e-6);  // first bending, spans in phase: symmetrical
+        s = readSyntheticShape(v, sys, 1, alternating, 0);
+        EXPECT_NEAR(calcSpans123Phase(s), -1, 1e-6);
+        s = readSyntheticShape(v, sys, 2, alternating, 0);
+        EXPECT_EQ(s.order, 2);
+        EXPECT_NEAR(calcSpans123Phase(s), 1, 1e-6);  // second bending: mirror images alternate in sign
+        s = readSyntheticShape(v, sys, 1, same, 1);
+        EXPECT_EQ(s.kind, "torsion");
+        s = readSyntheticShape(v, sys, 3, same, 2);
+        EXPECT_EQ(s.kind, "lateral bending");
+        EXPECT_EQ(s.order, 3);
+    }
 }
 
 TEST(ViaductModel, Table1BendingFrequencies) {
@@ -112,6 +126,37 @@ TEST(ViaductModel, Table1BendingFrequencies) {
         EXPECT_NEAR(f_sym / fam.symmetric_hz, 1, 0.03) << fam.kind << " " << fam.order;
         EXPECT_NEAR(f_anti / fam.antisymmetric_hz, 1, 0.03) << fam.kind << " " << fam.order;
     }
+}
+
+}  // namespace
+}  // namespace tb
+
+namespace tb {
+namespace {
+
+// A description with one line changed gives an error naming the file and that line.
+TEST(ViaductModel, BadDescriptionsNameTheLine) {
+    std::ifstream in(kSesia);
+    const std::string text{std::istreambuf_iterator<char>(in), {}};
+    const std::string path = ::testing::TempDir() + "/bad_viaduct.toml";
+    auto expectError = [&](const std::string& from, const std::string& to, const std::string& what) {
+        const size_t at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        std::ofstream(path) << text.substr(0, at) + to + text.substr(at + from.size());
+        const int line = 1 + std::count(text.begin(), text.begin() + at, '\n');
+        try {
+            readViaductModel(path);
+            ADD_FAILURE() << "no error for " << to;
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.getLine(), line) << e.what();
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+    };
+    expectError("fixed_bearings = \"paired\"", "girder_model = \"solid\"", "girder_model must be");
+    expectError("fixed_bearings = \"paired\"", "max_shell_width_m = 1.0", "applies to girder_model = \"shell\" only");
+    expectError("torsion_factor = 0.27", "torsion_factor = 1.5", "torsion_factor must lie in (0, 1]");
+    expectError("web_thickness_m = 0.0101", "web_thickness_m = -0.0101", "web_thickness_m");
+    expectError("width_m = 13.6", "width_m = 5.0", "must reach over the outer webs");
 }
 
 }  // namespace
