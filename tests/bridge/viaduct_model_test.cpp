@@ -101,7 +101,7 @@ TEST(ViaductModeShapes, SymmetryIsMirrorImageAboutThePiers) {
     }
 }
 
-TEST(ViaductModel, Table1BendingFrequencies) {
+TEST(ViaductModel, Table1FrequenciesThatTheBeamModelReproduces) {
     const ViaductModel v = readViaductModel(kSesia);
     const FeSystem sys = assembleFeSystem(v.fe);
     ModeRequest r;
@@ -112,9 +112,11 @@ TEST(ViaductModel, Table1BendingFrequencies) {
         int order;
         double symmetric_hz, antisymmetric_hz;
     };
-    // Table 1; the torsion families are not reproduced by this beam model.
+    // Table 1; of the torsion families this beam model reproduces only the
+    // first's symmetrical member (docs/bridge.md).
     for (const Family& fam : {Family{"vertical bending", 1, 4.14, 3.62},
-                              Family{"vertical bending", 2, 10.44, 10.00}}) {
+                              Family{"vertical bending", 2, 10.44, 10.00},
+                              Family{"torsion", 1, 9.00, 0}}) {
         double best = -2, worst = 2, f_sym = 0, f_anti = 0;
         for (int i = 0; i < sol.omega2.size(); ++i) {
             const ViaductModeShape s = classifyViaductMode(v, sys, sol.shapes.col(i));
@@ -124,7 +126,9 @@ TEST(ViaductModel, Table1BendingFrequencies) {
             if (p < worst) worst = p, f_anti = f;
         }
         EXPECT_NEAR(f_sym / fam.symmetric_hz, 1, 0.03) << fam.kind << " " << fam.order;
-        EXPECT_NEAR(f_anti / fam.antisymmetric_hz, 1, 0.03) << fam.kind << " " << fam.order;
+        if (fam.antisymmetric_hz > 0) {
+            EXPECT_NEAR(f_anti / fam.antisymmetric_hz, 1, 0.03) << fam.kind << " " << fam.order;
+        }
     }
 }
 
