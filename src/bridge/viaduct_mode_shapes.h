@@ -31,5 +31,4 @@ ViaductModeShape classifyViaductMode(const ViaductModel& v, const FeSystem& sys,
 // ("anti-symmetrical"): (-1)^(n+1) 2 (a1 a2 + a2 a3) / (a1^2 + 2 a2^2 + a3^2).
 double calcSpans123Phase(const ViaductModeShape& s);
 
-
 }  // namespace tb

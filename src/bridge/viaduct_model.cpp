@@ -298,7 +298,6 @@ ViaductBuilder::ViaductBuilder(const ViaductInput& in, const std::string& source
     v_.spans = in.spans;
     v_.span_length_m = in.span_length_m;
     v_.pier_gap_m = in.pier_gap_m;
-    v_.web_spacing_m = in.web_spacing_m;
     v_.stud_stiffness_N_m = in.stud_N_m;
     for (double c : in.track_centres_y_m) {
         v_.rail_y_m.push_back(c + in.rail_spacing_m / 2);

@@ -35,7 +35,7 @@ struct ViaductModel {
     std::string name;
     FeModel fe;
     int spans = 0;
-    double span_length_m = 0, pier_gap_m = 0, web_spacing_m = 0;
+    double span_length_m = 0, pier_gap_m = 0;
     // The deck section's centre of mass above the bottom flange's mid-plane,
     // and its radius of gyration about the x axis through it.
     double mass_centre_z_m = 0, radius_of_gyration_m = 0;
