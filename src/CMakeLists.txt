@@ -30,7 +30,21 @@ add_library(trainbridge_core STATIC
   oma/stabilisation.cpp
   oma/records_reader.cpp
   oma/ambient.cpp
+  coupling/wheel_rail_contact.cpp
+  coupling/modal_bridge_force.cpp
+  coupling/train_on_bridge.cpp
+  solvers/monolithic_solver.cpp
+  solvers/scenario.cpp
+  signal/lowpass.cpp
+  output/run_outputs.cpp
 )
+# The default scenario is embedded in the command; its paths stay relative
+# to where it lives in the source tree.
+set(TRAINBRIDGE_DEFAULT_SCENARIO ${PROJECT_SOURCE_DIR}/bridge/sesia/etr500y-288kmh.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRAINBRIDGE_DEFAULT_SCENARIO})
+file(READ ${TRAINBRIDGE_DEFAULT_SCENARIO} TRAINBRIDGE_DEFAULT_SCENARIO_TEXT)
+configure_file(solvers/default_scenario.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solvers/default_scenario.h @ONLY)
+target_include_directories(trainbridge_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(trainbridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Third-party headers are SYSTEM so that their warnings are not ours.
 target_include_directories(trainbridge_core SYSTEM PUBLIC ${Simbody_INCLUDE_DIR}

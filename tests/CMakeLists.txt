@@ -33,4 +33,5 @@ trainbridge_test(bridge_tests
   bridge/viaduct_model_test.cpp
   bridge/modal_bridge_test.cpp
 )
+trainbridge_test(coupling_tests coupling/monolithic_solver_test.cpp)
 trainbridge_test(oma_tests oma/ssi_cov_test.cpp oma/ambient_test.cpp)

@@ -112,13 +112,30 @@ ModalBridge ModalFileReader::read() {
 
 }  // namespace
 
-Eigen::RowVectorXd ModalBridge::calcVerticalShapesAt(int line, double x) const {
-    const RailLine& r = rail_lines[line];
-    if (x <= r.x_m.front() || x >= r.x_m.back()) return Eigen::RowVectorXd::Zero(getModeCount());
+namespace {
+
+Eigen::RowVectorXd interpolateRailLine(const RailLine& r, const Eigen::MatrixXd& shapes, double x) {
+    if (x <= r.x_m.front() || x >= r.x_m.back()) return Eigen::RowVectorXd::Zero(shapes.cols());
     const size_t k = std::upper_bound(r.x_m.begin(), r.x_m.end(), x) - r.x_m.begin();
     const double d1 = x - r.x_m[k - 1], d2 = r.x_m[k] - x;
     // eq. (12): alpha1 = d2 / (d1 + d2) on node N1, alpha2 = d1 / (d1 + d2) on node N2.
-    return (d2 * r.vertical_m.row(k - 1) + d1 * r.vertical_m.row(k)) / (d1 + d2);
+    return (d2 * shapes.row(k - 1) + d1 * shapes.row(k)) / (d1 + d2);
+}
+
+}  // namespace
+
+Eigen::RowVectorXd ModalBridge::calcVerticalShapesAt(int line, double x) const {
+    return interpolateRailLine(rail_lines[line], rail_lines[line].vertical_m, x);
+}
+
+Eigen::RowVectorXd ModalBridge::calcLateralShapesAt(int line, double x) const {
+    return interpolateRailLine(rail_lines[line], rail_lines[line].lateral_m, x);
+}
+
+int ModalBridge::findRailLine(const std::string& line) const {
+    for (size_t i = 0; i < rail_lines.size(); ++i)
+        if (rail_lines[i].name == line) return i;
+    return -1;
 }
 
 const RecoveryRow& ModalBridge::findOutput(const std::string& output) const {

@@ -39,6 +39,8 @@ struct ModalBridge {
     int getModeCount() const { return frequency_hz.size(); }
     // Shapes of rail line `line` at x (eq. 12), one value per mode; zero off the bridge.
     Eigen::RowVectorXd calcVerticalShapesAt(int line, double x_m) const;
+    Eigen::RowVectorXd calcLateralShapesAt(int line, double x_m) const;
+    int findRailLine(const std::string& name) const;  // -1 when absent
     const RecoveryRow& findOutput(const std::string& name) const;  // throws if absent
 };
 

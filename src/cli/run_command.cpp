@@ -1,18 +1,100 @@
 #include "cli/commands.h"
 
+#include "bridge/bridge_loader.h"
+#include "io/input_error.h"
+#include "output/run_outputs.h"
+#include "solvers/monolithic_solver.h"
+#include "solvers/scenario.h"
+#include "vehicle/consist.h"
+
+#include <cstdio>
 #include <iostream>
 
 namespace tb::cli {
+namespace {
+
+struct Options {
+    std::string scenario, output_dir = "out";
+};
+
+// The scenario's modes of the bridge: the first `count`, or those up to fmax,
+// with its damping. Files that carry their own modes must carry enough.
+ModalBridge selectModes(ModalBridge b, const Scenario& s) {
+    int n = b.getModeCount();
+    if (s.modes.count > 0) {
+        if (s.modes.count > n)
+            throw InputError(s.file, 0, "modes = " + std::to_string(s.modes.count) + ", but the bridge " +
+                                            s.bridge_file + " has " + std::to_string(n));
+        n = s.modes.count;
+    } else {
+        n = 0;
+        while (n < b.getModeCount() && b.frequency_hz[n] <= s.modes.fmax_hz) ++n;
+        if (n == 0) throw InputError(s.file, 0, "fmax_hz: the bridge has no mode below it");
+    }
+    b.frequency_hz.conservativeResize(n);
+    b.damping_ratio.conservativeResize(n);
+    if (s.damping_ratio) b.damping_ratio.setConstant(*s.damping_ratio);
+    b.descriptions.resize(std::min<size_t>(b.descriptions.size(), n));
+    for (RailLine& l : b.rail_lines) {
+        l.vertical_m.conservativeResize(Eigen::NoChange, n);
+        l.lateral_m.conservativeResize(Eigen::NoChange, n);
+    }
+    for (RecoveryRow& r : b.outputs) r.row.conservativeResize(n);
+    return b;
+}
+
+void checkOutputs(const Scenario& s, const ModalBridge& b) {
+    auto check = [&](const std::vector<std::string>& names, const char* key) {
+        for (const std::string& n : names) {
+            bool found = false;
+            for (const RecoveryRow& r : b.outputs) found = found || r.name == n;
+            if (!found)
+                throw InputError(s.file, 0, std::string("[output] ") + key + ": the bridge " +
+                                                s.bridge_file + " has no output '" + n + "'");
+        }
+    };
+    check(s.output.points, "points");
+    check(s.output.strains, "strains");
+    check(s.output.studs, "studs");
+}
+
+void run(const Options& o) {
+    const Scenario s = o.scenario.empty() ? readDefaultScenario() : readScenario(o.scenario);
+    const Train train = readTrain(s.train_file);
+    std::cerr << "trainbridge run: " << s.file << "\n  " << train.name << " at " << s.speed_kmh
+              << " km/h over " << s.bridge_file << "\n";
+    const ModalBridge bridge =
+        selectModes(loadModalBridge(s.bridge_file, s.modes, s.cache_dir), s);
+    checkOutputs(s, bridge);
+    std::cerr << "  " << bridge.getModeCount() << " modes, " << bridge.frequency_hz[0] << " to "
+              << bridge.frequency_hz[bridge.getModeCount() - 1] << " Hz\n";
+    Results r;
+    try {
+        r = runMonolithic(train, bridge, s.run, [](double t, double t_end) {
+            std::fprintf(stderr, "\r  t = %.2f of %.2f s", t, t_end);
+        });
+    } catch (const SimulationDiverged& e) {
+        std::cerr << "\ntrainbridge run: " << e.what() << "; nothing written\n";
+        throw CommandFailed{3};
+    } catch (const std::invalid_argument& e) {
+        throw InputError(s.file, 0, e.what());
+    }
+    writeRunOutputs(r, bridge, s, o.output_dir);
+    std::cerr << "\r  simulated " << r.time_s[r.time_s.size() - 1] << " s in " << r.wall_time_s
+              << " s of wall time; results in " << o.output_dir << "/\n";
+}
+
+}  // namespace
 
 void addRunCommand(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand("run", "Simulate a train crossing a bridge (not built yet)");
-    auto scenario = std::make_shared<std::string>();
-    cmd->add_option("scenario", *scenario, "Scenario file (TOML)");
-    cmd->callback([] {
-        std::cerr << "trainbridge run: the coupled train-bridge solver is not built yet, so "
-                     "there is nothing to run. Available now: vehicle-modes, train-info.\n";
-        throw CommandFailed{3};
-    });
+    CLI::App* cmd = app.add_subcommand(
+        "run", "Simulate a train crossing a bridge (monolithic Simbody solver)");
+    auto o = std::make_shared<Options>();
+    cmd->add_option("scenario", o->scenario,
+                    "Scenario file (TOML); without one, the embedded default "
+                    "(ETR500Y at 288 km/h over the Sesia viaduct)");
+    cmd->add_option("-o,--output", o->output_dir, "Output directory (default out)");
+    cmd->callback([o] { run(*o); });
 }
 
 }  // namespace tb::cli

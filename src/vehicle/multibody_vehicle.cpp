@@ -23,8 +23,11 @@ int getSpatialIndex(Axis a) {
 
 }  // namespace
 
-MultibodyVehicle::MultibodyVehicle(const VehicleSpec& spec)
-    : wheelsets_(spec.findWheelsets()), matter_(system_), forces_(system_) {
+std::vector<SimTK::MobilizedBodyIndex> addVehicle(SimTK::SimbodyMatterSubsystem& matter,
+                                                  SimTK::GeneralForceSubsystem& forces,
+                                                  const VehicleSpec& spec, double origin_x_m) {
+    const SimTK::Vec3 origin(origin_x_m, 0, 0);
+    std::vector<SimTK::MobilizedBodyIndex> mobods;
     for (const RigidBodySpec& b : spec.bodies) {
         const Eigen::Matrix3d& I = b.inertia_kgm2;
         const SimTK::Inertia inertia(SimTK::Vec3(I(0, 0), I(1, 1), I(2, 2)),
@@ -46,18 +49,18 @@ MultibodyVehicle::MultibodyVehicle(const VehicleSpec& spec)
             if (!f) f = new SimTK::Function::Constant(0, 0);
         // The mobilizer takes ownership of the functions.
         SimTK::MobilizedBody::FunctionBased mobod(
-            matter_.updGround(), SimTK::Transform(toVec3(b.com_m)), body, SimTK::Transform(),
-            static_cast<int>(b.dofs.size()), functions, coords);
-        mobods_.push_back(mobod.getMobilizedBodyIndex());
+            matter.updGround(), SimTK::Transform(origin + toVec3(b.com_m)), body,
+            SimTK::Transform(), static_cast<int>(b.dofs.size()), functions, coords);
+        mobods.push_back(mobod.getMobilizedBodyIndex());
     }
 
     std::vector<SuspensionForce::Element> elements;
     for (const SpringDamperSpec& s : spec.springs) {
         SuspensionForce::Element e;
         auto attach = [&](int body, SimTK::MobilizedBodyIndex& index, SimTK::Vec3& station) {
-            index = body == VehicleSpec::kTrack ? SimTK::GroundIndex : mobods_[body];
-            station = toVec3(body == VehicleSpec::kTrack ? s.point_m
-                                                         : s.point_m - spec.bodies[body].com_m);
+            index = body == VehicleSpec::kTrack ? SimTK::GroundIndex : mobods[body];
+            station = body == VehicleSpec::kTrack ? origin + toVec3(s.point_m)
+                                                  : toVec3(s.point_m - spec.bodies[body].com_m);
         };
         attach(s.parent, e.parent, e.station_on_parent);
         attach(s.child, e.child, e.station_on_child);
@@ -65,7 +68,13 @@ MultibodyVehicle::MultibodyVehicle(const VehicleSpec& spec)
         e.damping_Ns_m = toVec3(s.damping_Ns_m);
         elements.push_back(e);
     }
-    SimTK::Force::Custom(forces_, new SuspensionForce(matter_, std::move(elements)));
+    SimTK::Force::Custom(forces, new SuspensionForce(matter, std::move(elements)));
+    return mobods;
+}
+
+MultibodyVehicle::MultibodyVehicle(const VehicleSpec& spec)
+    : wheelsets_(spec.findWheelsets()), matter_(system_), forces_(system_) {
+    mobods_ = addVehicle(matter_, forces_, spec, 0);
     system_.realizeTopology();
 }
 

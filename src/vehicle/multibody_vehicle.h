@@ -14,6 +14,14 @@
 
 namespace tb {
 
+// Adds a vehicle's bodies and its suspension force to a system, the
+// vehicle's track frame at `origin_x_m` along the system's x axis. Returns
+// the mobilized body of each spec body, in spec order.
+std::vector<SimTK::MobilizedBodyIndex> addVehicle(SimTK::SimbodyMatterSubsystem& matter,
+                                                  SimTK::GeneralForceSubsystem& forces,
+                                                  const VehicleSpec& spec, double origin_x_m);
+
+// One vehicle alone on a rigid track (modes, linearisation, free decay).
 class MultibodyVehicle {
 public:
     explicit MultibodyVehicle(const VehicleSpec& spec);

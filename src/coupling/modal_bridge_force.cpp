@@ -1,0 +1,140 @@
+#include "coupling/modal_bridge_force.h"
+
+#include "coupling/wheel_rail_contact.h"
+
+namespace tb {
+
+ModalBridgeForce::ModalBridgeForce(const SimTK::GeneralForceSubsystem& forces,
+                                   const SimTK::SimbodyMatterSubsystem& matter,
+                                   const ModalBridge& bridge, std::vector<WheelContact> wheels,
+                                   double speed_m_s, double front_x0_m)
+    : forces_(forces), matter_(matter), bridge_(bridge), wheels_(std::move(wheels)),
+      speed_m_s_(speed_m_s), front_x0_m_(front_x0_m) {
+    omega_ = 2 * M_PI * bridge.frequency_hz;
+    two_zeta_omega_ = 2 * bridge.damping_ratio.cwiseProduct(omega_);
+}
+
+void ModalBridgeForce::realizeTopology(SimTK::State& state) const {
+    const int n = getModeCount();
+    z0_ = forces_.allocateZ(state, SimTK::Vector(2 * n, 0.0));
+    BridgeCouplingCache c;
+    c.modal_force = Eigen::VectorXd::Zero(n);
+    c.normal_N.assign(wheels_.size(), 0);
+    c.lateral_N.assign(wheels_.size(), 0);
+    cache_ = forces_.allocateLazyCacheEntry(state, SimTK::Stage::Dynamics,
+                                            new SimTK::Value<BridgeCouplingCache>(c));
+}
+
+Eigen::VectorXd ModalBridgeForce::getModalCoordinates(const SimTK::State& s) const {
+    const SimTK::Vector& z = forces_.getZ(s);
+    Eigen::VectorXd q(getModeCount());
+    for (int i = 0; i < q.size(); ++i) q[i] = z[z0_ + i];
+    return q;
+}
+
+Eigen::VectorXd ModalBridgeForce::getModalVelocities(const SimTK::State& s) const {
+    const SimTK::Vector& z = forces_.getZ(s);
+    const int n = getModeCount();
+    Eigen::VectorXd qdot(n);
+    for (int i = 0; i < n; ++i) qdot[i] = z[z0_ + n + i];
+    return qdot;
+}
+
+Eigen::VectorXd ModalBridgeForce::getModalAccelerations(const SimTK::State& s) const {
+    const SimTK::Vector& zdot = forces_.getZDot(s);
+    const int n = getModeCount();
+    Eigen::VectorXd qddot(n);
+    for (int i = 0; i < n; ++i) qddot[i] = zdot[z0_ + n + i];
+    return qddot;
+}
+
+void ModalBridgeForce::setModalState(SimTK::State& s, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& qdot) const {
+    SimTK::Vector& z = forces_.updZ(s);
+    const int n = getModeCount();
+    for (int i = 0; i < n; ++i) {
+        z[z0_ + i] = q[i];
+        z[z0_ + n + i] = qdot[i];
+    }
+}
+
+double ModalBridgeForce::findWheelX(const SimTK::State& s, int wheel) const {
+    return front_x0_m_ + speed_m_s_ * s.getTime() + wheels_[wheel].x_ref_m;
+}
+
+ModalBridgeForce::WheelRail ModalBridgeForce::calcWheelRail(const SimTK::State& s, int i,
+                                                            const Eigen::VectorXd& q) const {
+    const WheelContact& w = wheels_[i];
+    const double x = findWheelX(s, i);
+    WheelRail r;
+    r.vertical = bridge_.calcVerticalShapesAt(w.rail_line, x);
+    r.lateral = bridge_.calcLateralShapesAt(w.rail_line, x);
+    const SimTK::Vec3 p =
+        matter_.getMobilizedBody(w.wheelset).findStationLocationInGround(s, w.station);
+    // The rail moving down (w < 0) opens the contact; the wheel moving down closes it.
+    r.compression_m = r.vertical.dot(q) - (p[2] - w.z_ref_m);
+    r.lateral_gap_m = r.lateral.dot(q) - (p[1] - w.y_ref_m);
+    return r;
+}
+
+void ModalBridgeForce::calcForce(const SimTK::State& s,
+                                 SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+    const Eigen::VectorXd q = getModalCoordinates(s);
+    BridgeCouplingCache& c = SimTK::Value<BridgeCouplingCache>::updDowncast(
+                                 forces_.updCacheEntry(s, cache_)).upd();
+    c.modal_force.setZero();
+    c.wheels_off = 0;
+    for (int i = 0; i < getWheelCount(); ++i) {
+        const WheelContact& w = wheels_[i];
+        const WheelRail r = calcWheelRail(s, i, q);
+        const NormalContact n = calcNormalContact(w.static_load_N, w.stiffness_N_m, r.compression_m);
+        const double fy = w.lateral_stiffness_N_m * r.lateral_gap_m;  // rail on wheel
+        c.normal_N[i] = n.force_N;
+        c.lateral_N[i] = fy;
+        if (!n.in_contact) ++c.wheels_off;
+        // The vehicle's coordinates already carry the static load against
+        // gravity: the wheelset feels the change only. The rail feels all of it.
+        matter_.getMobilizedBody(w.wheelset)
+            .applyForceToBodyPoint(s, w.station, SimTK::Vec3(0, fy, n.force_N - w.static_load_N),
+                                   body_forces);
+        c.modal_force -= n.force_N * r.vertical.transpose() + fy * r.lateral.transpose();
+    }
+    forces_.markCacheValueRealized(s, cache_);
+}
+
+const BridgeCouplingCache& ModalBridgeForce::getCouplingCache(const SimTK::State& s) const {
+    return SimTK::Value<BridgeCouplingCache>::downcast(forces_.getCacheEntry(s, cache_)).get();
+}
+
+void ModalBridgeForce::realizeAcceleration(const SimTK::State& s) const {
+    const Eigen::VectorXd q = getModalCoordinates(s), qdot = getModalVelocities(s);
+    const Eigen::VectorXd qddot = getCouplingCache(s).modal_force -
+                                  two_zeta_omega_.cwiseProduct(qdot) -
+                                  omega_.cwiseAbs2().cwiseProduct(q);
+    SimTK::Vector& zdot = forces_.updZDot(s);
+    const int n = getModeCount();
+    for (int i = 0; i < n; ++i) {
+        zdot[z0_ + i] = qdot[i];
+        zdot[z0_ + n + i] = qddot[i];
+    }
+}
+
+SimTK::Real ModalBridgeForce::calcPotentialEnergy(const SimTK::State& s) const {
+    const Eigen::VectorXd q = getModalCoordinates(s);
+    double e = 0.5 * omega_.cwiseAbs2().dot(q.cwiseAbs2());
+    for (int i = 0; i < getWheelCount(); ++i) {
+        const WheelContact& w = wheels_[i];
+        const WheelRail r = calcWheelRail(s, i, q);
+        e += 0.5 * w.stiffness_N_m * r.compression_m * r.compression_m +
+             w.static_load_N * r.vertical.dot(q) +
+             0.5 * w.lateral_stiffness_N_m * r.lateral_gap_m * r.lateral_gap_m;
+    }
+    return e;
+}
+
+double ModalBridgeForce::calcBridgeKineticEnergy(const SimTK::State& s) const {
+    return 0.5 * getModalVelocities(s).squaredNorm();
+}
+
+}  // namespace tb

@@ -1,0 +1,90 @@
+// The bridge inside the Simbody system: a force element that owns the modal
+// coordinates. q and qdot of every mode are z states, so Simbody's
+// integrator advances the modal equations (the study's eq. 4,
+// qddot + 2 zeta omega qdot + omega^2 q = Phi^T P) together with the vehicles,
+// in one state vector. Each wheel presses on a rail line through a contact
+// spring (wheel_rail_contact.h) and is guided laterally by another; their
+// forces act on the wheelsets and, through the rail-line shapes, on the modes.
+//
+// Axes: x along the bridge from its first abutment, y left, z up. The
+// vehicles' coordinates are measured in a frame that travels with the train
+// at the constant speed; a wheel's station is at x = front_x0 + v t + x_ref.
+#pragma once
+
+#include "bridge/modal_bridge.h"
+
+#include <Eigen/Core>
+#include <Simbody.h>
+
+#include <vector>
+
+namespace tb {
+
+struct WheelContact {
+    SimTK::MobilizedBodyIndex wheelset;
+    SimTK::Vec3 station;    // contact point on the wheelset, from its centre of mass
+    double x_ref_m = 0;     // along the travelling frame (the train's front at 0)
+    double z_ref_m = 0;     // height of the contact point in the reference state
+    double y_ref_m = 0;
+    int rail_line = 0;      // in ModalBridge::rail_lines
+    double static_load_N = 0;
+    double stiffness_N_m = 0;          // normal
+    double lateral_stiffness_N_m = 0;  // guidance
+};
+
+// What the contact forces and the modal loads are at one state (Stage::Dynamics).
+struct BridgeCouplingCache {
+    Eigen::VectorXd modal_force;   // Phi^T P, per mode
+    std::vector<double> normal_N;  // per wheel, total (static + dynamic)
+    std::vector<double> lateral_N; // per wheel, rail on wheel
+    int wheels_off = 0;            // wheels out of contact
+};
+
+class ModalBridgeForce : public SimTK::Force::Custom::Implementation {
+public:
+    ModalBridgeForce(const SimTK::GeneralForceSubsystem& forces,
+                     const SimTK::SimbodyMatterSubsystem& matter, const ModalBridge& bridge,
+                     std::vector<WheelContact> wheels, double speed_m_s, double front_x0_m);
+
+    // The modal coordinates and velocities of a state, and their ż.
+    Eigen::VectorXd getModalCoordinates(const SimTK::State& s) const;
+    Eigen::VectorXd getModalVelocities(const SimTK::State& s) const;
+    Eigen::VectorXd getModalAccelerations(const SimTK::State& s) const;  // Stage::Acceleration
+    void setModalState(SimTK::State& s, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
+    const BridgeCouplingCache& getCouplingCache(const SimTK::State& s) const;  // Stage::Dynamics
+    double findWheelX(const SimTK::State& s, int wheel) const;
+    double calcBridgeKineticEnergy(const SimTK::State& s) const;
+    int getModeCount() const { return omega_.size(); }
+    int getWheelCount() const { return wheels_.size(); }
+    double getStaticLoad(int wheel) const { return wheels_[wheel].static_load_N; }
+    SimTK::ZIndex getFirstZIndex() const { return z0_; }
+
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                   SimTK::Vector_<SimTK::Vec3>& particle_forces,
+                   SimTK::Vector& mobility_forces) const override;
+    // Bridge strain energy, contact springs and the work of the static wheel
+    // loads (P w_rail): conserved with the kinetic energies when undamped and still.
+    SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
+    bool dependsOnlyOnPositions() const override { return false; }
+    void realizeTopology(SimTK::State& state) const override;
+    void realizeAcceleration(const SimTK::State& state) const override;
+
+private:
+    struct WheelRail {
+        double compression_m, lateral_gap_m;
+        Eigen::RowVectorXd vertical, lateral;  // shapes at the wheel
+    };
+    WheelRail calcWheelRail(const SimTK::State& s, int wheel, const Eigen::VectorXd& q) const;
+
+    const SimTK::GeneralForceSubsystem& forces_;
+    const SimTK::SimbodyMatterSubsystem& matter_;
+    const ModalBridge& bridge_;
+    std::vector<WheelContact> wheels_;
+    double speed_m_s_, front_x0_m_;
+    Eigen::VectorXd omega_, two_zeta_omega_;
+    // Set in realizeTopology: mutable because Simbody's topology hook is const.
+    mutable SimTK::ZIndex z0_;
+    mutable SimTK::CacheEntryIndex cache_;
+};
+
+}  // namespace tb

@@ -1,0 +1,65 @@
+// One Simbody system for a whole train on a modal bridge: every vehicle's
+// bodies and suspension (vehicle/multibody_vehicle.h), placed along a frame
+// that travels with the train, and the bridge as the force element that owns
+// the modal coordinates (modal_bridge_force.h). The zero state is the static
+// equilibrium of the train on the rigid approach track.
+#pragma once
+
+#include "bridge/modal_bridge.h"
+#include "coupling/modal_bridge_force.h"
+#include "vehicle/consist.h"
+
+#include <Simbody.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace tb {
+
+struct ContactSettings {
+    std::string law = "hertz";     // "hertz": linearised at each wheel's static load; "linear"
+    double stiffness_N_m = 0;      // per wheel, for law = "linear"
+    double lateral_stiffness_N_m = 1e8;  // per wheel: the wheelset follows the rail laterally
+    double wheel_radius_m = 0;     // 0: the wheelset's centre height in its URDF
+};
+
+struct TrainPlacement {
+    int track = 1;                 // runs on rail lines trackN_left/right (or the bridge's single line)
+    double speed_m_s = 0;
+    double front_x0_m = 0;         // the leading axle's position at t = 0 (negative: before the bridge)
+};
+
+class TrainOnBridge {
+public:
+    TrainOnBridge(const Train& train, const ModalBridge& bridge, const TrainPlacement& placement,
+                  const ContactSettings& contact);
+    TrainOnBridge(const TrainOnBridge&) = delete;  // subsystems point at system_
+    TrainOnBridge& operator=(const TrainOnBridge&) = delete;
+
+    const SimTK::MultibodySystem& getSystem() const { return system_; }
+    const SimTK::SimbodyMatterSubsystem& getMatter() const { return matter_; }
+    const ModalBridgeForce& getBridgeForce() const { return *bridge_force_; }
+    // The body of each vehicle that carries its passengers (its heaviest).
+    const SimTK::MobilizedBody& getCarBody(int vehicle) const;
+    int getVehicleCount() const { return car_bodies_.size(); }
+    // Where the wheel is along the train (the leading axle at 0) and which vehicle it is on.
+    const std::vector<int>& getWheelVehicles() const { return wheel_vehicle_; }
+    double getLastAxleOffset_m() const { return last_axle_m_; }  // behind the leading axle, > 0
+
+    // The static equilibrium on the rigid approach, realized to Stage::Model,
+    // with error weights that make the modal states count (docs/coupling.md).
+    SimTK::State makeInitialState() const;
+
+private:
+    SimTK::MultibodySystem system_;
+    SimTK::SimbodyMatterSubsystem matter_;
+    SimTK::GeneralForceSubsystem forces_;
+    const ModalBridgeForce* bridge_force_ = nullptr;  // owned by forces_
+    std::vector<SimTK::MobilizedBodyIndex> car_bodies_;
+    std::vector<int> wheel_vehicle_;
+    double last_axle_m_ = 0;
+    Eigen::VectorXd z_weights_;
+};
+
+}  // namespace tb

@@ -1,0 +1,18 @@
+#include "coupling/wheel_rail_contact.h"
+
+#include <cmath>
+
+namespace tb {
+
+double calcHertzStiffness(double static_wheel_load_N, double wheel_radius_m) {
+    const double G = 3.86e-8 * std::pow(wheel_radius_m, -0.115);
+    return 1.5 * std::cbrt(static_wheel_load_N) / G;
+}
+
+NormalContact calcNormalContact(double static_wheel_load_N, double stiffness_N_m,
+                                double compression_m) {
+    const double f = static_wheel_load_N + stiffness_N_m * compression_m;
+    return f > 0 ? NormalContact{f, true} : NormalContact{0, false};
+}
+
+}  // namespace tb

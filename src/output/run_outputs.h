@@ -1,0 +1,25 @@
+// What a run writes: DIR/summary.json (peak values; field names are read by
+// other tools, keep them) and the time histories as CSV, each column named
+// with its unit: bridge.csv (sensor displacements, raw and low-passed
+// accelerations, strains, stud forces), vehicles.csv (car-body
+// accelerations), wheel_rail.csv (contact forces).
+#pragma once
+
+#include "bridge/modal_bridge.h"
+#include "solvers/results.h"
+#include "solvers/scenario.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace tb {
+
+nlohmann::json calcSummary(const Results& r, const ModalBridge& bridge, const OutputSettings& o,
+                           double output_rate_hz);
+
+// Every file is written whole or not at all.
+void writeRunOutputs(const Results& r, const ModalBridge& bridge, const Scenario& s,
+                     const std::string& dir);
+
+}  // namespace tb

@@ -1,0 +1,113 @@
+#include "solvers/monolithic_solver.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+namespace tb {
+namespace {
+
+std::unique_ptr<SimTK::Integrator> makeIntegrator(const IntegratorSettings& s,
+                                                  const SimTK::MultibodySystem& system) {
+    std::unique_ptr<SimTK::Integrator> i;
+    if (s.method == "rk-merson") i = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+    else if (s.method == "rk3") i = std::make_unique<SimTK::RungeKutta3Integrator>(system);
+    else if (s.method == "rk-feldberg") i = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
+    else if (s.method == "verlet") i = std::make_unique<SimTK::VerletIntegrator>(system);
+    else throw std::invalid_argument("unknown integrator '" + s.method + "'");
+    if (s.fixed_step_s > 0) {
+        i->setFixedStepSize(s.fixed_step_s);
+    } else {
+        i->setAccuracy(s.accuracy);
+        i->setMaximumStepSize(s.max_step_s);
+    }
+    return i;
+}
+
+// The first state that is not finite, named for the message.
+std::string findBadState(const SimTK::State& s, const TrainOnBridge& system) {
+    const ModalBridgeForce& bridge = system.getBridgeForce();
+    const Eigen::VectorXd q = bridge.getModalCoordinates(s), qdot = bridge.getModalVelocities(s);
+    for (int i = 0; i < q.size(); ++i)
+        if (!std::isfinite(q[i]) || !std::isfinite(qdot[i]))
+            return "bridge mode " + std::to_string(i + 1);
+    for (int i = 0; i < s.getNU(); ++i)
+        if (!std::isfinite(s.getU()[i]) || !std::isfinite(s.getQ()[i]))
+            return "vehicle coordinate " + std::to_string(i) + " (Simbody index)";
+    return "";
+}
+
+}  // namespace
+
+double calcEndTime(const RunSettings& s, double last_axle_offset_m, double bridge_length_m) {
+    const double travel = bridge_length_m - s.placement.front_x0_m + last_axle_offset_m;
+    return travel / s.placement.speed_m_s + s.free_vibration_s;
+}
+
+Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSettings& settings,
+                      const std::function<void(double, double)>& progress) {
+    const auto start = std::chrono::steady_clock::now();
+    const TrainOnBridge system(train, bridge, settings.placement, settings.contact);
+    const ModalBridgeForce& force = system.getBridgeForce();
+    const double t_end = calcEndTime(settings, system.getLastAxleOffset_m(), bridge.length_m);
+    const int samples = static_cast<int>(std::floor(t_end * settings.output_rate_hz)) + 1;
+    const int n = bridge.getModeCount(), vehicles = system.getVehicleCount();
+    const int wheels = force.getWheelCount();
+
+    Results r;
+    r.solver = "monolithic";
+    r.speed_m_s = settings.placement.speed_m_s;
+    r.time_s.resize(samples);
+    r.q.resize(samples, n);
+    r.qddot.resize(samples, n);
+    r.carbody_vertical_mps2.resize(samples, vehicles);
+    r.carbody_lateral_mps2.resize(samples, vehicles);
+    r.wheel_normal_N.resize(samples, wheels);
+    r.wheel_lateral_N.resize(samples, wheels);
+    r.wheel_vehicle = system.getWheelVehicles();
+    for (const TrainVehicle& v : train.vehicles) r.vehicle_type.push_back(train.types[v.type].name);
+
+    SimTK::State state = system.makeInitialState();
+    std::unique_ptr<SimTK::Integrator> integrator = makeIntegrator(settings.integrator, system.getSystem());
+    SimTK::TimeStepper stepper(system.getSystem(), *integrator);
+    stepper.initialize(state);
+    auto last_report = start;
+    for (int k = 0; k < samples; ++k) {
+        const double t = k / settings.output_rate_hz;
+        if (k > 0) stepper.stepTo(t);
+        const SimTK::State& s = integrator->getState();
+        system.getSystem().realize(s, SimTK::Stage::Acceleration);
+        const std::string bad = findBadState(s, system);
+        if (!bad.empty()) {
+            std::ostringstream m;
+            m << "the simulation diverged at t = " << s.getTime() << " s: " << bad
+              << " is not finite (try a smaller [solver] max_step_s or accuracy)";
+            throw SimulationDiverged(m.str());
+        }
+        r.time_s[k] = s.getTime();
+        r.q.row(k) = force.getModalCoordinates(s).transpose();
+        r.qddot.row(k) = force.getModalAccelerations(s).transpose();
+        for (int v = 0; v < vehicles; ++v) {
+            const SimTK::Vec3 a = system.getCarBody(v).getBodyOriginAcceleration(s);
+            r.carbody_vertical_mps2(k, v) = a[2];
+            r.carbody_lateral_mps2(k, v) = a[1];
+        }
+        const BridgeCouplingCache& c = force.getCouplingCache(s);
+        for (int w = 0; w < wheels; ++w) {
+            r.wheel_normal_N(k, w) = c.normal_N[w];
+            r.wheel_lateral_N(k, w) = c.lateral_N[w];
+        }
+        if (c.wheels_off > 0) ++r.lost_contact_samples;
+        const auto now = std::chrono::steady_clock::now();
+        if (progress && now - last_report > std::chrono::seconds(1)) {
+            progress(t, t_end);
+            last_report = now;
+        }
+    }
+    for (int w = 0; w < wheels; ++w) r.wheel_static_N.push_back(force.getStaticLoad(w));
+    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+}
+
+}  // namespace tb

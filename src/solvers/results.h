@@ -1,0 +1,30 @@
+// What a solver hands to the outputs, the same for every solver: samples in
+// time of the modal coordinates and accelerations (every bridge output is a
+// recovery row times these), the car bodies' accelerations and the
+// wheel-rail forces.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace tb {
+
+struct Results {
+    std::string solver;
+    double speed_m_s = 0;
+    double wall_time_s = 0;
+    Eigen::VectorXd time_s;                 // samples
+    Eigen::MatrixXd q, qddot;               // samples x modes
+    Eigen::MatrixXd carbody_vertical_mps2;  // samples x vehicles, at the centre of mass
+    Eigen::MatrixXd carbody_lateral_mps2;
+    Eigen::MatrixXd wheel_normal_N;         // samples x wheels, total (static + dynamic)
+    Eigen::MatrixXd wheel_lateral_N;        // rail on wheel, y left
+    std::vector<double> wheel_static_N;     // per wheel
+    std::vector<int> wheel_vehicle;         // per wheel
+    std::vector<std::string> vehicle_type;  // per vehicle
+    int lost_contact_samples = 0;           // samples with at least one wheel off its rail
+};
+
+}  // namespace tb

@@ -1,0 +1,145 @@
+#include "solvers/scenario.h"
+
+#include "io/toml_reader.h"
+#include "solvers/default_scenario.h"
+
+#include <filesystem>
+#include <sstream>
+
+namespace tb {
+namespace {
+
+std::vector<std::string> getStrings(const TomlReader& r, const toml::table& t, const char* key,
+                                    std::vector<std::string> fallback, const std::string& where) {
+    const toml::node* n = t.get(key);
+    if (!n) return fallback;
+    const toml::array* a = n->as_array();
+    if (!a) r.fail(n, where + "." + key + ": expected an array of names");
+    std::vector<std::string> out;
+    for (const toml::node& e : *a) {
+        if (!e.is_string()) r.fail(&e, where + "." + key + ": expected names (strings)");
+        out.push_back(*e.value<std::string>());
+    }
+    return out;
+}
+
+Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::filesystem::path& dir) {
+    r.checkKeys(root, {"train", "bridge", "speed_kmh", "modes", "fmax_hz", "damping_ratio",
+                       "track", "approach_m", "free_vibration_s", "cache_dir", "contact",
+                       "solver", "output"},
+                "the scenario");
+    Scenario s;
+    s.file = r.getPath();
+    auto path = [&](const char* key) {
+        return (dir / r.require<std::string>(root, key, "the scenario")).lexically_normal().string();
+    };
+    s.train_file = path("train");
+    s.bridge_file = path("bridge");
+    s.cache_dir = r.get<std::string>(root, "cache_dir", "out/cache", "the scenario");
+    s.speed_kmh = r.requirePositive(root, "speed_kmh", "the scenario");
+    if (root.get("modes") && root.get("fmax_hz"))
+        r.fail(root.get("fmax_hz"), "give either modes or fmax_hz, not both");
+    if (root.get("modes")) {
+        const int64_t m = r.require<int64_t>(root, "modes", "the scenario");
+        if (m < 1) r.fail(root.get("modes"), "modes must be at least 1");
+        s.modes.count = static_cast<int>(m);
+    } else if (root.get("fmax_hz")) {
+        s.modes.fmax_hz = r.requirePositive(root, "fmax_hz", "the scenario");
+    } else {
+        r.fail(&root, "the scenario needs modes (a count) or fmax_hz");
+    }
+    if (root.get("damping_ratio")) {
+        const double z = r.requirePositive(root, "damping_ratio", "the scenario", true);
+        if (z >= 1) r.fail(root.get("damping_ratio"), "damping_ratio must be below 1");
+        s.damping_ratio = z;
+    }
+    TrainPlacement& p = s.run.placement;
+    p.speed_m_s = s.speed_kmh / 3.6;
+    const int64_t track = r.get<int64_t>(root, "track", 1, "the scenario");
+    if (track < 1) r.fail(root.get("track"), "track must be 1 or more");
+    p.track = static_cast<int>(track);
+    p.front_x0_m = -r.get<double>(root, "approach_m", 10.0, "the scenario");
+    if (p.front_x0_m > 0) r.fail(root.get("approach_m"), "approach_m must be >= 0 (the train starts before the bridge)");
+    s.run.free_vibration_s = r.get<double>(root, "free_vibration_s", 2.0, "the scenario");
+    if (s.run.free_vibration_s < 0) r.fail(root.get("free_vibration_s"), "free_vibration_s must be >= 0");
+
+    if (const toml::table* c = root["contact"].as_table()) {
+        r.checkKeys(*c, {"law", "stiffness_N_m", "lateral_stiffness_N_m", "wheel_radius_m"}, "[contact]");
+        ContactSettings& k = s.run.contact;
+        k.law = r.get<std::string>(*c, "law", "hertz", "[contact]");
+        if (k.law != "hertz" && k.law != "linear")
+            r.fail(c->get("law"), "[contact] law: expected \"hertz\" or \"linear\"");
+        if (k.law == "linear") k.stiffness_N_m = r.requirePositive(*c, "stiffness_N_m", "[contact]");
+        else if (c->get("stiffness_N_m"))
+            r.fail(c->get("stiffness_N_m"), "[contact] stiffness_N_m is for law = \"linear\"; hertz computes it");
+        if (c->get("lateral_stiffness_N_m"))
+            k.lateral_stiffness_N_m = r.requirePositive(*c, "lateral_stiffness_N_m", "[contact]", true);
+        if (c->get("wheel_radius_m")) k.wheel_radius_m = r.requirePositive(*c, "wheel_radius_m", "[contact]");
+    } else if (root.get("contact")) {
+        r.fail(root.get("contact"), "contact: expected a table [contact]");
+    }
+
+    if (const toml::table* t = root["solver"].as_table()) {
+        r.checkKeys(*t, {"name", "integrator", "accuracy", "max_step_s", "fixed_step_s", "output_rate_hz"}, "[solver]");
+        s.solver = r.get<std::string>(*t, "name", "monolithic", "[solver]");
+        if (s.solver != "monolithic")
+            r.fail(t->get("name"), "[solver] name: only \"monolithic\" is built (staggered and moving-load are issue 5)");
+        IntegratorSettings& i = s.run.integrator;
+        i.method = r.get<std::string>(*t, "integrator", i.method, "[solver]");
+        if (i.method != "rk-merson" && i.method != "rk3" && i.method != "rk-feldberg" && i.method != "verlet")
+            r.fail(t->get("integrator"), "[solver] integrator: expected rk-merson, rk3, rk-feldberg or verlet");
+        if (t->get("accuracy")) {
+            i.accuracy = r.requirePositive(*t, "accuracy", "[solver]");
+            if (i.accuracy >= 1) r.fail(t->get("accuracy"), "[solver] accuracy must be below 1 (a relative error)");
+        }
+        if (t->get("max_step_s")) i.max_step_s = r.requirePositive(*t, "max_step_s", "[solver]");
+        if (t->get("fixed_step_s")) i.fixed_step_s = r.requirePositive(*t, "fixed_step_s", "[solver]", true);
+        if (t->get("output_rate_hz")) s.run.output_rate_hz = r.requirePositive(*t, "output_rate_hz", "[solver]");
+        if (i.fixed_step_s > 0.1 || i.max_step_s > 0.1)
+            r.fail(t->get(i.fixed_step_s > 0.1 ? "fixed_step_s" : "max_step_s"),
+                   "[solver]: a step above 0.1 s cannot resolve the bridge's modes");
+    } else if (root.get("solver")) {
+        r.fail(root.get("solver"), "solver: expected a table [solver]");
+    }
+
+    OutputSettings& o = s.output;
+    o.points = {"2B08Z", "2C06Z", "2C12Z"};
+    o.strains = {"2S16"};
+    o.studs = {"stud_2_quarter"};
+    if (const toml::table* t = root["output"].as_table()) {
+        r.checkKeys(*t, {"lowpass_hz", "points", "strains", "studs"}, "[output]");
+        o.lowpass_hz = r.get<double>(*t, "lowpass_hz", o.lowpass_hz, "[output]");
+        if (o.lowpass_hz <= 0) r.fail(t->get("lowpass_hz"), "[output] lowpass_hz must be > 0");
+        o.points = getStrings(r, *t, "points", o.points, "[output]");
+        o.strains = getStrings(r, *t, "strains", o.strains, "[output]");
+        o.studs = getStrings(r, *t, "studs", o.studs, "[output]");
+    } else if (root.get("output")) {
+        r.fail(root.get("output"), "output: expected a table [output]");
+    }
+    if (2 * o.lowpass_hz > s.run.output_rate_hz)
+        r.fail(root.get("output"), "[output] lowpass_hz must be below half of [solver] output_rate_hz");
+    return s;
+}
+
+}  // namespace
+
+Scenario readScenario(const std::string& path) {
+    const TomlReader reader(path);
+    const toml::table root = reader.parse();
+    return parseScenario(reader, root, std::filesystem::path(path).parent_path());
+}
+
+Scenario readDefaultScenario() {
+    const TomlReader reader(kDefaultScenarioPath);
+    toml::table root;
+    try {
+        root = toml::parse(std::string_view(kDefaultScenarioText), std::string_view(kDefaultScenarioPath));
+    } catch (const toml::parse_error& e) {
+        throw InputError(kDefaultScenarioPath, static_cast<int>(e.source().begin.line), e.description().data());
+    }
+    Scenario s = parseScenario(reader, root, std::filesystem::path(kDefaultScenarioPath).parent_path());
+    s.file = "(embedded default, " + std::string(kDefaultScenarioPath) + ")";
+    return s;
+}
+
+}  // namespace tb

@@ -1,0 +1,38 @@
+// A scenario: which train crosses which bridge how fast, with which solver
+// settings, and what to write. Read from TOML (keys and units in
+// docs/scenario.md); paths are relative to the scenario file. Without a
+// file, the embedded default: the ETR500Y at 288 km/h over the Sesia
+// viaduct, 300 modes.
+#pragma once
+
+#include "bridge/modal_solver.h"
+#include "solvers/monolithic_solver.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tb {
+
+struct OutputSettings {
+    double lowpass_hz = 30;                 // EN 1990 A2: deck accelerations up to 30 Hz
+    std::vector<std::string> points;        // displacement and acceleration rows (e.g. 2B08Z)
+    std::vector<std::string> strains;       // e.g. 2S16
+    std::vector<std::string> studs;         // e.g. stud_2_quarter
+};
+
+struct Scenario {
+    std::string file;             // where it was read from ("(default)" when embedded)
+    std::string train_file, bridge_file, cache_dir;
+    double speed_kmh = 0;
+    ModeRequest modes;
+    std::optional<double> damping_ratio;  // all modes; else the bridge's own
+    std::string solver = "monolithic";
+    RunSettings run;
+    OutputSettings output;
+};
+
+Scenario readScenario(const std::string& path);
+Scenario readDefaultScenario();
+
+}  // namespace tb
