@@ -75,14 +75,23 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
     auto last_report = start;
     for (int k = 0; k < samples; ++k) {
         const double t = k / settings.output_rate_hz;
-        if (k > 0) stepper.stepTo(t);
+        if (k > 0) {
+            try {
+                stepper.stepTo(t);
+            } catch (const std::exception& e) {
+                std::ostringstream m;
+                m << "the simulation diverged at t = " << integrator->getTime()
+                  << " s: the integrator failed (" << e.what() << ")";
+                throw SimulationDiverged(m.str());
+            }
+        }
         const SimTK::State& s = integrator->getState();
         system.getSystem().realize(s, SimTK::Stage::Acceleration);
         const std::string bad = findBadState(s, system);
         if (!bad.empty()) {
             std::ostringstream m;
             m << "the simulation diverged at t = " << s.getTime() << " s: " << bad
-              << " is not finite (try a smaller [solver] max_step_s or accuracy)";
+              << " is not finite (try a smaller step or accuracy in [solver])";
             throw SimulationDiverged(m.str());
         }
         r.time_s[k] = s.getTime();

@@ -12,6 +12,8 @@
 #include <iterator>
 #include <sstream>
 #include <sys/wait.h>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -213,10 +215,99 @@ TEST(Cli, AmbientRecordsFeedOma) {
                   " --duration 10 --fs 50 --channels nowhere -o " + csv).exit_code, 2);
 }
 
-TEST(Cli, RunSaysItIsNotBuiltYet) {
-    const Result r = run("run");
-    EXPECT_EQ(r.exit_code, 3);
-    EXPECT_NE(r.out.find("not built yet"), std::string::npos) << r.out;
+TEST(Cli, RunWritesSummaryAndHistories) {
+    const std::string dir = ::testing::TempDir() + "/tb_run";
+    const Result r = run("run " + getTestData("coupling/quarter_car_scenario.toml") + " -o " + dir);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    std::ifstream in(dir + "/summary.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["solver"], "monolithic");
+    EXPECT_DOUBLE_EQ(j["speed_kmh"].get<double>(), 100);
+    EXPECT_EQ(j["modes"], 10);
+    // 25 m + 2 m of approach at 100 km/h, then 0.5 s of free vibration.
+    EXPECT_NEAR(j["simulated_time_s"].get<double>(), 27 / (100 / 3.6) + 0.5, 1e-3);
+    const auto& p = j["points"]["midspan"];
+    for (const char* k : {"max_abs_displacement_m", "max_abs_acceleration_mps2",
+                          "max_abs_acceleration_filtered_mps2"})
+        EXPECT_GT(p[k].get<double>(), 0) << k;
+    // Static P L^3 / 48 EI = 2.21 mm, amplified a little at 100 km/h.
+    EXPECT_NEAR(p["max_abs_displacement_m"].get<double>(), 2.4e-3, 0.1e-3);
+    EXPECT_LE(p["max_abs_acceleration_filtered_mps2"].get<double>(),
+              p["max_abs_acceleration_mps2"].get<double>());
+    const auto& v = j["vehicles"][0];
+    EXPECT_EQ(v["index"], 1);
+    EXPECT_EQ(v["type"], "car");
+    EXPECT_GT(v["max_abs_carbody_vertical_acceleration_mps2"].get<double>(), 0);
+    EXPECT_TRUE(v["max_abs_carbody_lateral_acceleration_mps2"].is_number());
+    EXPECT_GT(v["min_wheel_load_ratio"].get<double>(), 0.5);
+    EXPECT_LT(v["min_wheel_load_ratio"].get<double>(), 1);
+    for (const auto& [file, header] :
+         {std::pair{"bridge.csv", "time_s,midspan_displacement_m,midspan_acceleration_mps2,"
+                                  "midspan_acceleration_filtered_mps2"},
+          std::pair{"vehicles.csv", "time_s,v1_carbody_vertical_acceleration_mps2,"
+                                    "v1_carbody_lateral_acceleration_mps2"},
+          std::pair{"wheel_rail.csv", "time_s,v1_ws1_left_normal_N,v1_ws1_left_lateral_N,"
+                                      "v1_ws1_right_normal_N,v1_ws1_right_lateral_N"}}) {
+        std::ifstream csv(dir + "/" + file);
+        std::string first;
+        std::getline(csv, first);
+        EXPECT_EQ(first, header) << file;
+    }
+}
+
+// A scenario written to a temporary file: the quarter-car one with `from`
+// replaced by `to` (or `to` put first), its paths made absolute.
+std::string writeScenario(const std::string& name, const std::string& from, const std::string& to) {
+    std::ifstream in(getTestData("coupling/quarter_car_scenario.toml"));
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const std::string data = getTestData("coupling/");
+    for (const char* f : {"quarter_car_train.toml", "yang_yau_beam.toml"}) {
+        const std::string quoted = std::string("\"") + f + "\"";
+        text.replace(text.find(quoted), quoted.size(), "\"" + data + f + "\"");
+    }
+    if (from.empty()) text = to + "\n" + text;
+    else text.replace(text.find(from), from.size(), to);
+    const std::string path = ::testing::TempDir() + "/tb_" + name + ".toml";
+    std::ofstream(path) << text;
+    return path;
+}
+
+TEST(Cli, BadScenariosExitTwoNamingTheKey) {
+    struct Case {
+        const char* name;
+        std::string from, to, expected;
+    };
+    const std::vector<Case> cases = {
+        {"unknown_key", "", "speed_mph = 60", ".toml:1: unknown key 'speed_mph' in the scenario"},
+        {"missing_train", "quarter_car_train.toml", "no_such_train.toml", "no_such_train.toml"},
+        {"zero_speed", "speed_kmh = 100", "speed_kmh = 0", ":4: the scenario.speed_kmh must be positive"},
+        {"negative_speed", "speed_kmh = 100", "speed_kmh = -50", "speed_kmh must be positive"},
+        {"too_many_modes", "modes = 10", "modes = 11", "modes = 11, but the bridge"},
+        {"bad_integrator", "\"rk-merson\"", "\"euler\"", ":14: [solver] integrator: expected"},
+        {"huge_step", "max_step_s = 1e-3", "max_step_s = 0.5", ":16: [solver]: a step above 0.1 s"},
+        {"bad_accuracy", "accuracy = 1e-6", "accuracy = 2", ":15: [solver] accuracy must be below 1"},
+        {"unknown_point", "[\"midspan\"]", "[\"quarter\"]", "has no output 'quarter'"},
+        {"lowpass_above_nyquist", "strains = []", "strains = []\nlowpass_hz = 600", "half of [solver] output_rate_hz"},
+        {"unknown_solver_key", "[solver]", "[solver]\nintegrater = 1", "unknown key 'integrater' in [solver]"}};
+    for (const Case& c : cases) {
+        const std::string dir = ::testing::TempDir() + "/tb_bad_" + c.name;
+        const Result r = run("run " + writeScenario(c.name, c.from, c.to) + " -o " + dir);
+        EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.out;
+        EXPECT_NE(r.out.find(c.expected), std::string::npos) << c.name << ": " << r.out;
+        EXPECT_FALSE(std::ifstream(dir + "/summary.json").good()) << c.name;
+    }
+}
+
+TEST(Cli, ADivergingRunSaysWhenAndWritesNothing) {
+    // A fixed 20 ms step is far beyond the stability of the 5 kg wheelset on
+    // its Hertz spring (about 3 kHz).
+    const std::string dir = ::testing::TempDir() + "/tb_diverge";
+    const Result r = run("run " + writeScenario("diverge", "accuracy = 1e-6", "fixed_step_s = 0.02") +
+                         " -o " + dir);
+    EXPECT_EQ(r.exit_code, 3) << r.out;
+    EXPECT_NE(r.out.find("diverged at t = "), std::string::npos) << r.out;
+    EXPECT_FALSE(std::ifstream(dir + "/summary.json").good());
+    EXPECT_FALSE(std::ifstream(dir + "/bridge.csv").good());
 }
 
 }  // namespace
