@@ -112,14 +112,19 @@ ModalBridge ModalFileReader::read() {
 
 }  // namespace
 
+RailSegment findRailSegment(const RailLine& r, double x) {
+    if (x <= r.x_m.front() || x >= r.x_m.back()) return {};
+    const int k = std::upper_bound(r.x_m.begin(), r.x_m.end(), x) - r.x_m.begin();
+    const double d1 = x - r.x_m[k - 1], d2 = r.x_m[k] - x;
+    return {k - 1, d2 / (d1 + d2), d1 / (d1 + d2)};
+}
+
 namespace {
 
 Eigen::RowVectorXd interpolateRailLine(const RailLine& r, const Eigen::MatrixXd& shapes, double x) {
-    if (x <= r.x_m.front() || x >= r.x_m.back()) return Eigen::RowVectorXd::Zero(shapes.cols());
-    const size_t k = std::upper_bound(r.x_m.begin(), r.x_m.end(), x) - r.x_m.begin();
-    const double d1 = x - r.x_m[k - 1], d2 = r.x_m[k] - x;
-    // eq. (12): alpha1 = d2 / (d1 + d2) on node N1, alpha2 = d1 / (d1 + d2) on node N2.
-    return (d2 * shapes.row(k - 1) + d1 * shapes.row(k)) / (d1 + d2);
+    const RailSegment s = findRailSegment(r, x);
+    if (s.alpha1 == 0 && s.alpha2 == 0) return Eigen::RowVectorXd::Zero(shapes.cols());
+    return s.alpha1 * shapes.row(s.node) + s.alpha2 * shapes.row(s.node + 1);
 }
 
 }  // namespace

@@ -21,6 +21,15 @@ struct RailLine {
     Eigen::MatrixXd lateral_m;     // same for uy
 };
 
+// Where x falls on a rail line: between nodes `node` and `node + 1`, with the
+// weights of eq. (12), alpha1 = d2 / (d1 + d2) and alpha2 = d1 / (d1 + d2).
+// Off the line (x at or beyond its end nodes) both weights are 0.
+struct RailSegment {
+    int node = 0;
+    double alpha1 = 0, alpha2 = 0;
+};
+RailSegment findRailSegment(const RailLine& line, double x_m);
+
 struct RecoveryRow {
     std::string name;      // e.g. "2B08Z"
     std::string quantity;  // "displacement", "strain", "force"

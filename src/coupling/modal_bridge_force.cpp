@@ -12,6 +12,10 @@ ModalBridgeForce::ModalBridgeForce(const SimTK::GeneralForceSubsystem& forces,
       speed_m_s_(speed_m_s), front_x0_m_(front_x0_m) {
     omega_ = 2 * M_PI * bridge.frequency_hz;
     two_zeta_omega_ = 2 * bridge.damping_ratio.cwiseProduct(omega_);
+    for (const RailLine& line : bridge.rail_lines) {
+        vertical_.push_back(line.vertical_m.transpose());
+        lateral_.push_back(line.lateral_m.transpose());
+    }
 }
 
 void ModalBridgeForce::realizeTopology(SimTK::State& state) const {
@@ -67,8 +71,11 @@ ModalBridgeForce::WheelRail ModalBridgeForce::calcWheelRail(const SimTK::State& 
     const WheelContact& w = wheels_[i];
     const double x = findWheelX(s, i);
     WheelRail r;
-    r.vertical = bridge_.calcVerticalShapesAt(w.rail_line, x);
-    r.lateral = bridge_.calcLateralShapesAt(w.rail_line, x);
+    const RailSegment seg = findRailSegment(bridge_.rail_lines[w.rail_line], x);
+    const Eigen::MatrixXd& V = vertical_[w.rail_line];
+    const Eigen::MatrixXd& L = lateral_[w.rail_line];
+    r.vertical = seg.alpha1 * V.col(seg.node) + seg.alpha2 * V.col(seg.node + 1);
+    r.lateral = seg.alpha1 * L.col(seg.node) + seg.alpha2 * L.col(seg.node + 1);
     const SimTK::Vec3 p =
         matter_.getMobilizedBody(w.wheelset).findStationLocationInGround(s, w.station);
     // The rail moving down (w < 0) opens the contact; the wheel moving down closes it.
@@ -98,7 +105,7 @@ void ModalBridgeForce::calcForce(const SimTK::State& s,
         matter_.getMobilizedBody(w.wheelset)
             .applyForceToBodyPoint(s, w.station, SimTK::Vec3(0, fy, n.force_N - w.static_load_N),
                                    body_forces);
-        c.modal_force -= n.force_N * r.vertical.transpose() + fy * r.lateral.transpose();
+        c.modal_force -= n.force_N * r.vertical + fy * r.lateral;
     }
     forces_.markCacheValueRealized(s, cache_);
 }

@@ -72,7 +72,7 @@ public:
 private:
     struct WheelRail {
         double compression_m, lateral_gap_m;
-        Eigen::RowVectorXd vertical, lateral;  // shapes at the wheel
+        Eigen::VectorXd vertical, lateral;  // shapes at the wheel, per mode
     };
     WheelRail calcWheelRail(const SimTK::State& s, int wheel, const Eigen::VectorXd& q) const;
 
@@ -82,6 +82,8 @@ private:
     std::vector<WheelContact> wheels_;
     double speed_m_s_, front_x0_m_;
     Eigen::VectorXd omega_, two_zeta_omega_;
+    // Rail-line shapes as modes x nodes: a node's shapes are contiguous.
+    std::vector<Eigen::MatrixXd> vertical_, lateral_;
     // Set in realizeTopology: mutable because Simbody's topology hook is const.
     mutable SimTK::ZIndex z0_;
     mutable SimTK::CacheEntryIndex cache_;

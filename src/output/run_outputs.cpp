@@ -98,6 +98,7 @@ nlohmann::json calcSummary(const Results& r, const ModalBridge& b, const OutputS
              {"min_wheel_load_ratio", ratio}});
     }
     j["lost_contact_samples"] = r.lost_contact_samples;
+    j["integrator"] = {{"steps", r.steps}, {"realizations", r.realizations}};
     return j;
 }
 

@@ -115,6 +115,8 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
         }
     }
     for (int w = 0; w < wheels; ++w) r.wheel_static_N.push_back(force.getStaticLoad(w));
+    r.steps = integrator->getNumStepsTaken();
+    r.realizations = integrator->getNumRealizations();
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
 }

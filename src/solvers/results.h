@@ -25,6 +25,7 @@ struct Results {
     std::vector<int> wheel_vehicle;         // per wheel
     std::vector<std::string> vehicle_type;  // per vehicle
     int lost_contact_samples = 0;           // samples with at least one wheel off its rail
+    long steps = 0, realizations = 0;       // the integrator's cost
 };
 
 }  // namespace tb

@@ -2,6 +2,8 @@
 
 #include "vehicle/suspension_force.h"
 
+#include <algorithm>
+
 namespace tb {
 namespace {
 
@@ -21,11 +23,80 @@ int getSpatialIndex(Axis a) {
     return -1;
 }
 
+// A body's coordinates on native Simbody mobilizers where its <dofs> allow:
+// z on a Slider; y, z, rx on a Planar in the track's y-z plane; y, z, rx, ry,
+// rz on that Planar carrying a Universal (ry, then rz) through a massless
+// body. Each reproduces the body-fixed x-y-z sequence of the general
+// FunctionBased mobilizer (used for any other set), at a fraction of its cost.
+std::vector<VehicleCoordinate> addBody(SimTK::SimbodyMatterSubsystem& matter,
+                                       const RigidBodySpec& b, const SimTK::Body::Rigid& body,
+                                       const SimTK::Vec3& at, SimTK::MobilizedBodyIndex& terminal) {
+    using SimTK::Transform;
+    auto has = [&](std::initializer_list<Axis> set) {
+        if (b.dofs.size() != set.size()) return false;
+        for (Axis a : set)
+            if (std::find(b.dofs.begin(), b.dofs.end(), a) == b.dofs.end()) return false;
+        return true;
+    };
+    std::vector<VehicleCoordinate> coords(b.dofs.size());
+    auto place = [&](Axis a, SimTK::MobilizedBodyIndex m, int local) {
+        coords[std::find(b.dofs.begin(), b.dofs.end(), a) - b.dofs.begin()] = {m, local};
+    };
+    // Frame axes x, y, z along the track's y, z, x: Planar's rotation axis is
+    // the track's x, Universal's two axes the track's y and z.
+    const SimTK::Rotation yzx(SimTK::Mat33(0, 0, 1, 1, 0, 0, 0, 1, 0), true);
+    if (has({Axis::Z})) {
+        const SimTK::Rotation x_to_z(-SimTK::Pi / 2, SimTK::YAxis);
+        SimTK::MobilizedBody::Slider m(matter.updGround(), Transform(x_to_z, at), body,
+                                       Transform(x_to_z));
+        terminal = m.getMobilizedBodyIndex();
+        place(Axis::Z, terminal, 0);
+        return coords;
+    }
+    const bool rotations = has({Axis::Y, Axis::Z, Axis::RX, Axis::RY, Axis::RZ});
+    if (rotations || has({Axis::Y, Axis::Z, Axis::RX})) {
+        const SimTK::Body::Massless carrier;
+        SimTK::MobilizedBody::Planar planar(matter.updGround(), Transform(yzx, at),
+                                            rotations ? static_cast<const SimTK::Body&>(carrier) : body,
+                                            Transform(yzx));
+        place(Axis::RX, planar.getMobilizedBodyIndex(), 0);
+        place(Axis::Y, planar.getMobilizedBodyIndex(), 1);
+        place(Axis::Z, planar.getMobilizedBodyIndex(), 2);
+        terminal = planar.getMobilizedBodyIndex();
+        if (rotations) {
+            SimTK::MobilizedBody::Universal universal(planar, Transform(yzx), body, Transform(yzx));
+            terminal = universal.getMobilizedBodyIndex();
+            place(Axis::RY, terminal, 0);
+            place(Axis::RZ, terminal, 1);
+        }
+        return coords;
+    }
+    std::vector<const SimTK::Function*> functions(6, nullptr);
+    std::vector<std::vector<int>> fcoords(6);
+    for (int k = 0; k < static_cast<int>(b.dofs.size()); ++k) {
+        SimTK::Vector identity(2);
+        identity[0] = 1;  // f(q_k) = q_k
+        identity[1] = 0;
+        const int s = getSpatialIndex(b.dofs[k]);
+        functions[s] = new SimTK::Function::Linear(identity);
+        fcoords[s] = {k};
+    }
+    for (auto& f : functions)
+        if (!f) f = new SimTK::Function::Constant(0, 0);
+    // The mobilizer takes ownership of the functions.
+    SimTK::MobilizedBody::FunctionBased m(matter.updGround(), Transform(at), body, Transform(),
+                                          static_cast<int>(b.dofs.size()), functions, fcoords);
+    terminal = m.getMobilizedBodyIndex();
+    for (int k = 0; k < static_cast<int>(b.dofs.size()); ++k) coords[k] = {terminal, k};
+    return coords;
+}
+
 }  // namespace
 
 std::vector<SimTK::MobilizedBodyIndex> addVehicle(SimTK::SimbodyMatterSubsystem& matter,
                                                   SimTK::GeneralForceSubsystem& forces,
-                                                  const VehicleSpec& spec, double origin_x_m) {
+                                                  const VehicleSpec& spec, double origin_x_m,
+                                                  std::vector<std::vector<VehicleCoordinate>>* coordinates) {
     const SimTK::Vec3 origin(origin_x_m, 0, 0);
     std::vector<SimTK::MobilizedBodyIndex> mobods;
     for (const RigidBodySpec& b : spec.bodies) {
@@ -34,24 +105,10 @@ std::vector<SimTK::MobilizedBodyIndex> addVehicle(SimTK::SimbodyMatterSubsystem&
                                      SimTK::Vec3(I(0, 1), I(0, 2), I(1, 2)));
         // Body frame at the centre of mass, axes along the track's.
         const SimTK::Body::Rigid body(SimTK::MassProperties(b.mass_kg, SimTK::Vec3(0), inertia));
-
-        std::vector<const SimTK::Function*> functions(6, nullptr);
-        std::vector<std::vector<int>> coords(6);
-        for (int k = 0; k < static_cast<int>(b.dofs.size()); ++k) {
-            SimTK::Vector identity(2);
-            identity[0] = 1;  // f(q_k) = q_k
-            identity[1] = 0;
-            const int s = getSpatialIndex(b.dofs[k]);
-            functions[s] = new SimTK::Function::Linear(identity);
-            coords[s] = {k};
-        }
-        for (auto& f : functions)
-            if (!f) f = new SimTK::Function::Constant(0, 0);
-        // The mobilizer takes ownership of the functions.
-        SimTK::MobilizedBody::FunctionBased mobod(
-            matter.updGround(), SimTK::Transform(origin + toVec3(b.com_m)), body,
-            SimTK::Transform(), static_cast<int>(b.dofs.size()), functions, coords);
-        mobods.push_back(mobod.getMobilizedBodyIndex());
+        SimTK::MobilizedBodyIndex terminal;
+        std::vector<VehicleCoordinate> c = addBody(matter, b, body, origin + toVec3(b.com_m), terminal);
+        mobods.push_back(terminal);
+        if (coordinates) coordinates->push_back(std::move(c));
     }
 
     std::vector<SuspensionForce::Element> elements;
@@ -74,7 +131,7 @@ std::vector<SimTK::MobilizedBodyIndex> addVehicle(SimTK::SimbodyMatterSubsystem&
 
 MultibodyVehicle::MultibodyVehicle(const VehicleSpec& spec)
     : wheelsets_(spec.findWheelsets()), matter_(system_), forces_(system_) {
-    mobods_ = addVehicle(matter_, forces_, spec, 0);
+    mobods_ = addVehicle(matter_, forces_, spec, 0, &coordinates_);
     system_.realizeTopology();
 }
 
@@ -86,11 +143,13 @@ SimTK::State MultibodyVehicle::makeHeldState() const {
 }
 
 SimTK::UIndex MultibodyVehicle::getUIndex(const SimTK::State& state, int body, int k) const {
-    return SimTK::UIndex(getBody(body).getFirstUIndex(state) + k);
+    const VehicleCoordinate& c = coordinates_[body][k];
+    return SimTK::UIndex(matter_.getMobilizedBody(c.mobod).getFirstUIndex(state) + c.local);
 }
 
 SimTK::QIndex MultibodyVehicle::getQIndex(const SimTK::State& state, int body, int k) const {
-    return SimTK::QIndex(getBody(body).getFirstQIndex(state) + k);
+    const VehicleCoordinate& c = coordinates_[body][k];
+    return SimTK::QIndex(matter_.getMobilizedBody(c.mobod).getFirstQIndex(state) + c.local);
 }
 
 }  // namespace tb

@@ -1,5 +1,5 @@
 // A vehicle as a Simbody multibody system, built from its VehicleSpec:
-// each body on a mobilizer with exactly the coordinates its <dofs> lists,
+// each body on mobilizers with exactly the coordinates its <dofs> lists,
 // relative to Ground (the track frame), and the suspension as one force
 // element. Gravity is not in the system: the coordinates measure motion away
 // from the static equilibrium, as in the study's eq. (1), and the static
@@ -14,12 +14,21 @@
 
 namespace tb {
 
+// Where coordinate k of a body's <dofs> lives: a body may ride on two
+// mobilizers (multibody_vehicle.cpp says which).
+struct VehicleCoordinate {
+    SimTK::MobilizedBodyIndex mobod;
+    int local = 0;  // index among that mobilizer's q (and u)
+};
+
 // Adds a vehicle's bodies and its suspension force to a system, the
 // vehicle's track frame at `origin_x_m` along the system's x axis. Returns
-// the mobilized body of each spec body, in spec order.
-std::vector<SimTK::MobilizedBodyIndex> addVehicle(SimTK::SimbodyMatterSubsystem& matter,
-                                                  SimTK::GeneralForceSubsystem& forces,
-                                                  const VehicleSpec& spec, double origin_x_m);
+// the mobilized body of each spec body, in spec order, and, if asked, where
+// each of its coordinates is.
+std::vector<SimTK::MobilizedBodyIndex> addVehicle(
+    SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+    const VehicleSpec& spec, double origin_x_m,
+    std::vector<std::vector<VehicleCoordinate>>* coordinates = nullptr);
 
 // One vehicle alone on a rigid track (modes, linearisation, free decay).
 class MultibodyVehicle {
@@ -48,6 +57,7 @@ private:
     SimTK::SimbodyMatterSubsystem matter_;
     SimTK::GeneralForceSubsystem forces_;
     std::vector<SimTK::MobilizedBodyIndex> mobods_;
+    std::vector<std::vector<VehicleCoordinate>> coordinates_;
 };
 
 }  // namespace tb
