@@ -5,6 +5,7 @@
 #include "io/input_error.h"
 #include "oma/records_reader.h"
 #include "oma/stabilisation.h"
+#include "signal/lowpass.h"
 
 #include <nlohmann/json.hpp>
 
@@ -23,7 +24,27 @@ struct Options {
     std::string model, cache_dir = "out/cache";  // a bridge to compare the modes with (MAC)
     double fs_hz = 0;
     int block_rows = 0;
+    double from_s = -1, to_s = -1;  // a window of the records, on their time axis
+    int decimate = 1;
 };
+
+// The samples between --from and --to, then every --decimate-th (low-passed first).
+Eigen::MatrixXd selectSamples(const Records& rec, double fs, const Options& o) {
+    const long n = rec.data.cols();
+    long first = 0, last = n;
+    if (o.from_s >= 0) first = std::max(0L, std::lround(std::ceil((o.from_s - rec.start_time_s) * fs - 1e-9)));
+    if (o.to_s >= 0) last = std::min(n, std::lround(std::floor((o.to_s - rec.start_time_s) * fs + 1e-9)) + 1);
+    if (last - first < 2)
+        throw InputError(o.records, 0, "--from/--to: the window holds fewer than two samples (records span " +
+                                           std::to_string(rec.start_time_s) + " to " +
+                                           std::to_string(rec.start_time_s + (n - 1) / fs) + " s)");
+    const Eigen::MatrixXd window = rec.data.middleCols(first, last - first);
+    if (o.decimate == 1) return window;
+    Eigen::MatrixXd out(window.rows(), (window.cols() + o.decimate - 1) / o.decimate);
+    for (int ch = 0; ch < window.rows(); ++ch)
+        out.row(ch) = calcDecimated(window.row(ch).transpose(), fs, o.decimate).transpose();
+    return out;
+}
 
 void writeJson(const nlohmann::json& j, const std::string& path) {
     writeFileAtomically(path, "the results", [&](std::ostream& out) { out << j.dump(1) << "\n"; });
@@ -47,6 +68,9 @@ void runOma(const Options& o) {
         refs.push_back(it - rec.channels.begin());
     }
     if (refs.empty()) throw InputError(o.records, 0, "--refs needs at least one channel");
+    if (o.decimate < 1) throw InputError(o.records, 0, "--decimate must be 1 or more");
+    const Eigen::MatrixXd data = selectSamples(rec, fs, o);
+    fs /= o.decimate;
     SsiOptions s;
     if (std::sscanf(o.orders.c_str(), "%d:%d", &s.min_order, &s.max_order) != 2 ||
         s.min_order < 2 || s.max_order <= s.min_order)
@@ -55,7 +79,7 @@ void runOma(const Options& o) {
     s.block_rows = o.block_rows;
     SsiResult result;
     try {
-        result = identifySsiCov(rec.data, fs, refs, s);
+        result = identifySsiCov(data, fs, refs, s);
     } catch (const std::invalid_argument& e) {
         throw InputError(o.records, 0, e.what());
     }
@@ -117,7 +141,7 @@ void runOma(const Options& o) {
     writeJson({{"fs_hz", fs}, {"poles", diagram}}, o.out_dir + "/stabilisation.json");
 
     std::printf("%s: %zu channels, %ld samples at %g Hz; orders %d-%d; %zu modes\n\n",
-                o.records.c_str(), rec.channels.size(), static_cast<long>(rec.data.cols()), fs,
+                o.records.c_str(), rec.channels.size(), static_cast<long>(data.cols()), fs,
                 s.min_order, s.max_order, modes.size());
     std::printf("%4s %12s %10s %8s %8s", "#", "frequency_Hz", "zeta_%", "MPC", "poles");
     if (model_shapes.size()) std::printf("   model: mode  frequency_Hz    MAC  shape");
@@ -147,6 +171,9 @@ void addOmaCommand(CLI::App& app) {
     cmd->add_option("--refs", o->refs, "Reference channels, comma-separated")->required();
     cmd->add_option("--orders", o->orders, "Model orders MIN:MAX (default 2:80)");
     cmd->add_option("--block-rows", o->block_rows, "Block rows of the Toeplitz matrix");
+    cmd->add_option("--from", o->from_s, "Use the records from this time (s) on");
+    cmd->add_option("--to", o->to_s, "Use the records up to this time (s)");
+    cmd->add_option("--decimate", o->decimate, "Keep every N-th sample, low-passed first (default 1)");
     cmd->add_option("-o,--output", o->out_dir, "Output directory (default out/oma)");
     cmd->add_option("--model", o->model, "Bridge whose modes the identified ones are compared with (MAC)");
     cmd->add_option("--cache", o->cache_dir, "Modal cache directory (default out/cache)");

@@ -14,8 +14,9 @@ namespace {
 // Contact points 1.5 m apart (standard gauge) when the bridge has one rail line.
 constexpr double kHalfContactSpacing_m = 0.75;
 
-// A rail line's significant size: 1 mm of rail motion (docs/coupling.md).
-constexpr double kRailScale_m = 1e-3;
+// What counts as a significant change of the bridge (docs/coupling.md):
+// 1 mm of rail motion, or 1 m/s^2 of rail acceleration.
+constexpr double kRailScale_m = 1e-3, kRailAccelerationScale_mps2 = 1.0;
 
 }  // namespace
 
@@ -82,7 +83,8 @@ TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
     system_.realizeTopology();
 
     // Error weights: the reciprocal of a significant change. A modal
-    // coordinate matters as much as the rail motion it makes.
+    // coordinate matters as much as the rail motion, or, for the stiff modes,
+    // the rail acceleration (omega^2 q) it makes.
     const int n = bridge.getModeCount();
     z_weights_.resize(2 * n);
     for (int i = 0; i < n; ++i) {
@@ -91,8 +93,9 @@ TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
             largest = std::max({largest, line.vertical_m.col(i).cwiseAbs().maxCoeff(),
                                 line.lateral_m.col(i).cwiseAbs().maxCoeff()});
         const double omega = 2 * M_PI * bridge.frequency_hz[i];
-        z_weights_[i] = largest / kRailScale_m;
-        z_weights_[n + i] = largest / (kRailScale_m * omega);
+        const double per_q = largest * std::max(1 / kRailScale_m, omega * omega / kRailAccelerationScale_mps2);
+        z_weights_[i] = per_q;
+        z_weights_[n + i] = per_q / omega;
     }
 }
 

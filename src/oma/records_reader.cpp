@@ -56,6 +56,7 @@ Records readRecordsCsv(const std::string& path) {
                 throw InputError(path, 0, "time_s is not uniformly sampled (sample " +
                                               std::to_string(k + 1) + ")");
         r.fs_from_time_hz = 1 / dt;
+        r.start_time_s = times.front();
     }
     return r;
 }

@@ -14,6 +14,7 @@ struct Records {
     std::vector<std::string> channels;
     Eigen::MatrixXd data;  // channels x samples
     double fs_from_time_hz = 0;  // from a time column, 0 without one
+    double start_time_s = 0;     // of the first sample: from a time column, else 0
 };
 
 // Throws InputError naming the file, line and column: ragged rows, cells

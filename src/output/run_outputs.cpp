@@ -123,6 +123,12 @@ void writeRunOutputs(const Results& r, const ModalBridge& b, const Scenario& sc,
         wheels.push_back({name + "_lateral_N", r.wheel_lateral_N.col(w)});
     }
     writeCsv(dir + "/wheel_rail.csv", "wheel-rail forces", r.time_s, wheels);
+    // The accelerations again, named by their sensor alone: the layout that
+    // `oma` reads (and `ambient` writes), for identification from a run.
+    std::vector<Series> records;
+    for (const std::string& p : sc.output.points)
+        records.push_back({p, r.qddot * b.findOutput(p).row.transpose()});
+    writeCsv(dir + "/records.csv", "acceleration records", r.time_s, records);
     writeFileAtomically(dir + "/summary.json", "the run summary",
                         [&](std::ostream& f) { f << summary.dump(2) << "\n"; });
 }

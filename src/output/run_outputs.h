@@ -2,7 +2,8 @@
 // other tools, keep them) and the time histories as CSV, each column named
 // with its unit: bridge.csv (sensor displacements, raw and low-passed
 // accelerations, strains, stud forces), vehicles.csv (car-body
-// accelerations), wheel_rail.csv (contact forces).
+// accelerations), wheel_rail.csv (contact forces), records.csv (the raw
+// accelerations under their sensor names, for `oma`).
 #pragma once
 
 #include "bridge/modal_bridge.h"

@@ -26,4 +26,11 @@ Eigen::VectorXd calcLowPass(const Eigen::VectorXd& record, double sample_rate_hz
     return Eigen::Map<const Eigen::VectorXd>(filtered.data(), n);
 }
 
+Eigen::VectorXd calcDecimated(const Eigen::VectorXd& record, double sample_rate_hz, int factor) {
+    const Eigen::VectorXd smooth = calcLowPass(record, sample_rate_hz, 0.4 * sample_rate_hz / factor);
+    Eigen::VectorXd out((record.size() + factor - 1) / factor);
+    for (int k = 0; k < out.size(); ++k) out[k] = smooth[k * factor];
+    return out;
+}
+
 }  // namespace tb

@@ -17,7 +17,7 @@ namespace tb {
 
 struct IntegratorSettings {
     std::string method = "rk-merson";  // "rk-merson", "rk3", "rk-feldberg", "verlet"
-    double accuracy = 1e-5;
+    double accuracy = 1e-4;
     double max_step_s = 2e-3;
     double fixed_step_s = 0;           // > 0: no error control, this step
 };

@@ -173,7 +173,7 @@ TEST(MonolithicSolver, VehicleOnSoftSuspensionIsAMovingForce) {
 TEST(MonolithicSolver, RefiningTheAccuracyChangesPeaksByLessThanHalfAPercent) {
     const ModalBridge beam = makeBeam(0.025);
     RunSettings coarse = makeSettings(), fine = makeSettings();
-    coarse.integrator.accuracy = 1e-5;  // the default
+    coarse.integrator.accuracy = 1e-4;  // the default job's
     coarse.integrator.max_step_s = 2e-3;
     fine.integrator.accuracy = 1e-8;
     const Train train = readTestTrain("quarter_car_train.toml");
