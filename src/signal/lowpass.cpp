@@ -2,12 +2,14 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include <cmath>
 #include <complex>
 #include <vector>
 
 namespace tb {
 
-Eigen::VectorXd calcLowPass(const Eigen::VectorXd& record, double sample_rate_hz, double cutoff_hz) {
+Eigen::VectorXd calcLowPass(const Eigen::VectorXd& record, double sample_rate_hz, double cutoff_hz,
+                            double taper_from_hz) {
     const int n = record.size();
     if (n == 0) return record;
     int m = 1;
@@ -20,6 +22,8 @@ Eigen::VectorXd calcLowPass(const Eigen::VectorXd& record, double sample_rate_hz
     for (int k = 0; k < m; ++k) {
         const double f = sample_rate_hz * std::min(k, m - k) / m;
         if (f > cutoff_hz) spectrum[k] = 0;
+        else if (taper_from_hz >= 0 && f > taper_from_hz)
+            spectrum[k] *= 0.5 * (1 + std::cos(M_PI * (f - taper_from_hz) / (cutoff_hz - taper_from_hz)));
     }
     std::vector<double> filtered;
     fft.inv(filtered, spectrum);
@@ -27,7 +31,8 @@ Eigen::VectorXd calcLowPass(const Eigen::VectorXd& record, double sample_rate_hz
 }
 
 Eigen::VectorXd calcDecimated(const Eigen::VectorXd& record, double sample_rate_hz, int factor) {
-    const Eigen::VectorXd smooth = calcLowPass(record, sample_rate_hz, 0.4 * sample_rate_hz / factor);
+    const double nyquist = 0.5 * sample_rate_hz / factor;
+    const Eigen::VectorXd smooth = calcLowPass(record, sample_rate_hz, 0.8 * nyquist, 0.6 * nyquist);
     Eigen::VectorXd out((record.size() + factor - 1) / factor);
     for (int k = 0; k < out.size(); ++k) out[k] = smooth[k * factor];
     return out;

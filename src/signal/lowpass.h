@@ -9,10 +9,13 @@
 
 namespace tb {
 
-Eigen::VectorXd calcLowPass(const Eigen::VectorXd& record, double sample_rate_hz, double cutoff_hz);
+// With taper_from_hz < cutoff_hz the gain falls from 1 to 0 between them as
+// a raised cosine instead of at once (no ringing at the cut-off).
+Eigen::VectorXd calcLowPass(const Eigen::VectorXd& record, double sample_rate_hz, double cutoff_hz,
+                            double taper_from_hz = -1);
 
-// Every factor-th sample of the record low-passed at 0.8 of the new Nyquist
-// frequency, so that nothing above it folds back.
+// Every factor-th sample of the record low-passed (tapered from 0.6 to 0.8 of
+// the new Nyquist frequency), so that nothing above it folds back.
 Eigen::VectorXd calcDecimated(const Eigen::VectorXd& record, double sample_rate_hz, int factor);
 
 }  // namespace tb

@@ -298,6 +298,28 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
     }
 }
 
+TEST(Cli, FreeVibrationOfARunFeedsOma) {
+    // After the sprung mass has left the beam (27 m at 100 km/h: 0.97 s), the
+    // beam rings at its first frequency, (pi/L)^2 sqrt(EI/mu) / 2pi = 4.778 Hz.
+    const std::string dir = ::testing::TempDir() + "/tb_free";
+    const std::string scenario = writeScenario(
+        "free", "free_vibration_s = 0.5", "free_vibration_s = 4\ndamping_ratio = 0.025");
+    Result r = run("run " + scenario + " -o " + dir);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    r = run("oma " + dir + "/records.csv --refs midspan --from 1.0 --decimate 10 --orders 2:20 -o " +
+            dir + "/oma");
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    std::ifstream in(dir + "/oma/modes.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    ASSERT_FALSE(j["modes"].empty()) << r.out;
+    EXPECT_NEAR(j["modes"][0]["frequency_hz"].get<double>() / 4.7779, 1, 0.005);
+    // A free decay is not the stationary response covariance SSI assumes:
+    // its damping comes out low (2.0% of 2.5%), so only its range is checked.
+    EXPECT_GT(j["modes"][0]["damping_ratio"].get<double>(), 0.015);
+    EXPECT_LT(j["modes"][0]["damping_ratio"].get<double>(), 0.035);
+    EXPECT_EQ(run("oma " + dir + "/records.csv --refs midspan --from 100 -o " + dir + "/oma").exit_code, 2);
+}
+
 TEST(Cli, ADivergingRunSaysWhenAndWritesNothing) {
     // A fixed 20 ms step is far beyond the stability of the 5 kg wheelset on
     // its Hertz spring (about 3 kHz).
