@@ -33,7 +33,14 @@ ModalBridge selectModes(ModalBridge b, const Scenario& s) {
     }
     b.frequency_hz.conservativeResize(n);
     b.damping_ratio.conservativeResize(n);
-    if (s.damping_ratio) b.damping_ratio.setConstant(*s.damping_ratio);
+    if (s.damping_ratio.size() == 1) {
+        b.damping_ratio.setConstant(s.damping_ratio[0]);
+    } else if (!s.damping_ratio.empty()) {
+        if (static_cast<int>(s.damping_ratio.size()) != n)
+            throw InputError(s.file, 0, "damping_ratio: " + std::to_string(s.damping_ratio.size()) +
+                                            " ratios for " + std::to_string(n) + " modes");
+        b.damping_ratio = Eigen::Map<const Eigen::VectorXd>(s.damping_ratio.data(), n);
+    }
     b.descriptions.resize(std::min<size_t>(b.descriptions.size(), n));
     for (RailLine& l : b.rail_lines) {
         l.vertical_m.conservativeResize(Eigen::NoChange, n);

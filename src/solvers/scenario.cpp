@@ -48,10 +48,15 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
     } else {
         r.fail(&root, "the scenario needs modes (a count) or fmax_hz");
     }
-    if (root.get("damping_ratio")) {
-        const double z = r.requirePositive(root, "damping_ratio", "the scenario", true);
-        if (z >= 1) r.fail(root.get("damping_ratio"), "damping_ratio must be below 1");
-        s.damping_ratio = z;
+    if (const toml::node* d = root.get("damping_ratio")) {
+        s.damping_ratio = d->is_array() ? r.getNumbers(root, "damping_ratio", -1, "the scenario")
+                                        : std::vector<double>{r.requirePositive(root, "damping_ratio", "the scenario", true)};
+        for (double z : s.damping_ratio)
+            if (!(z >= 0 && z < 1)) r.fail(d, "damping_ratio: every ratio must be >= 0 and below 1");
+        if (s.damping_ratio.empty()) r.fail(d, "damping_ratio: an empty list");
+        if (d->is_array() && s.modes.count > 0 && static_cast<int>(s.damping_ratio.size()) != s.modes.count)
+            r.fail(d, "damping_ratio: " + std::to_string(s.damping_ratio.size()) + " ratios for modes = " +
+                          std::to_string(s.modes.count));
     }
     TrainPlacement& p = s.run.placement;
     p.speed_m_s = s.speed_kmh / 3.6;

@@ -26,7 +26,8 @@ struct Scenario {
     std::string train_file, bridge_file, cache_dir;
     double speed_kmh = 0;
     ModeRequest modes;
-    std::optional<double> damping_ratio;  // all modes; else the bridge's own
+    // One ratio for all modes, or one per mode; empty: the bridge's own.
+    std::vector<double> damping_ratio;
     std::string solver = "monolithic";
     RunSettings run;
     OutputSettings output;

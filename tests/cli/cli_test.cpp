@@ -288,7 +288,9 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
         {"bad_accuracy", "accuracy = 1e-6", "accuracy = 2", ":15: [solver] accuracy must be below 1"},
         {"unknown_point", "[\"midspan\"]", "[\"quarter\"]", "has no output 'quarter'"},
         {"lowpass_above_nyquist", "strains = []", "strains = []\nlowpass_hz = 600", "half of [solver] output_rate_hz"},
-        {"unknown_solver_key", "[solver]", "[solver]\nintegrater = 1", "unknown key 'integrater' in [solver]"}};
+        {"unknown_solver_key", "[solver]", "[solver]\nintegrater = 1", "unknown key 'integrater' in [solver]"},
+        {"damping_list_too_short", "", "damping_ratio = [0.02, 0.03]", ":1: damping_ratio: 2 ratios for modes = 10"},
+        {"damping_above_one", "", "damping_ratio = 1.5", ":1: damping_ratio: every ratio must be >= 0 and below 1"}};
     for (const Case& c : cases) {
         const std::string dir = ::testing::TempDir() + "/tb_bad_" + c.name;
         const Result r = run("run " + writeScenario(c.name, c.from, c.to) + " -o " + dir);
