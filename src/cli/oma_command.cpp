@@ -19,6 +19,8 @@
 namespace tb::cli {
 namespace {
 
+constexpr double kMatchBand = 0.10;  // relative frequency window of a model match
+
 struct Options {
     std::string records, refs, orders = "2:80", out_dir = "out/oma";
     std::string model, cache_dir = "out/cache";  // a bridge to compare the modes with (MAC)
@@ -101,13 +103,17 @@ void runOma(const Options& o) {
         int mode = -1;
         double mac = 0;
     };
+    // The model mode of highest MAC among those within 10% in frequency: a
+    // few sensors cannot tell a low mode from a much higher one whose shape
+    // aliases onto the same pattern (torsion 13 looks like torsion 1 at
+    // five sections).
     std::vector<Match> matches(modes.size());
     for (size_t i = 0; i < modes.size() && model_shapes.size(); ++i)
         for (int k = 0; k < model_shapes.cols(); ++k) {
+            if (std::abs(bridge.frequency_hz[k] / modes[i].frequency_hz - 1) > kMatchBand) continue;
             const double mac = calcMac(modes[i].shape, model_shapes.col(k).cast<std::complex<double>>());
             if (mac > matches[i].mac) matches[i] = {k, mac};
         }
-
     std::filesystem::create_directories(o.out_dir);
     nlohmann::json j;
     j["records"] = o.records;
