@@ -29,27 +29,27 @@ void ModalBridgeForce::realizeTopology(SimTK::State& state) const {
                                             new SimTK::Value<BridgeCouplingCache>(c));
 }
 
+namespace {
+
+// n values of a subsystem's z (or zdot) from `first` on.
+Eigen::VectorXd readSlice(const SimTK::Vector& z, int first, int n) {
+    Eigen::VectorXd out(n);
+    for (int i = 0; i < n; ++i) out[i] = z[first + i];
+    return out;
+}
+
+}  // namespace
+
 Eigen::VectorXd ModalBridgeForce::getModalCoordinates(const SimTK::State& s) const {
-    const SimTK::Vector& z = forces_.getZ(s);
-    Eigen::VectorXd q(getModeCount());
-    for (int i = 0; i < q.size(); ++i) q[i] = z[z0_ + i];
-    return q;
+    return readSlice(forces_.getZ(s), z0_, getModeCount());
 }
 
 Eigen::VectorXd ModalBridgeForce::getModalVelocities(const SimTK::State& s) const {
-    const SimTK::Vector& z = forces_.getZ(s);
-    const int n = getModeCount();
-    Eigen::VectorXd qdot(n);
-    for (int i = 0; i < n; ++i) qdot[i] = z[z0_ + n + i];
-    return qdot;
+    return readSlice(forces_.getZ(s), z0_ + getModeCount(), getModeCount());
 }
 
 Eigen::VectorXd ModalBridgeForce::getModalAccelerations(const SimTK::State& s) const {
-    const SimTK::Vector& zdot = forces_.getZDot(s);
-    const int n = getModeCount();
-    Eigen::VectorXd qddot(n);
-    for (int i = 0; i < n; ++i) qddot[i] = zdot[z0_ + n + i];
-    return qddot;
+    return readSlice(forces_.getZDot(s), z0_ + getModeCount(), getModeCount());
 }
 
 void ModalBridgeForce::setModalState(SimTK::State& s, const Eigen::VectorXd& q,
