@@ -46,7 +46,7 @@ std::vector<VehicleCoordinate> addBody(SimTK::SimbodyMatterSubsystem& matter,
     // the track's x, Universal's two axes the track's y and z.
     const SimTK::Rotation yzx(SimTK::Mat33(0, 0, 1, 1, 0, 0, 0, 1, 0), true);
     if (has({Axis::Z})) {
-        const SimTK::Rotation x_to_z(-SimTK::Pi / 2, SimTK::YAxis);
+        const SimTK::Rotation x_to_z(SimTK::Mat33(0, 0, -1, 0, 1, 0, 1, 0, 0), true);  // -90 deg about y
         SimTK::MobilizedBody::Slider m(matter.updGround(), Transform(x_to_z, at), body,
                                        Transform(x_to_z));
         terminal = m.getMobilizedBodyIndex();
