@@ -69,18 +69,18 @@ double ModalBridgeForce::findWheelX(const SimTK::State& s, int wheel) const {
 ModalBridgeForce::WheelRail ModalBridgeForce::calcWheelRail(const SimTK::State& s, int i,
                                                             const Eigen::VectorXd& q) const {
     const WheelContact& w = wheels_[i];
-    const double x = findWheelX(s, i);
     WheelRail r;
-    const RailSegment seg = findRailSegment(bridge_.rail_lines[w.rail_line], x);
+    r.segment = findRailSegment(bridge_.rail_lines[w.rail_line], findWheelX(s, i));
+    const int k = r.segment.node;
     const Eigen::MatrixXd& V = vertical_[w.rail_line];
     const Eigen::MatrixXd& L = lateral_[w.rail_line];
-    r.vertical = seg.alpha1 * V.col(seg.node) + seg.alpha2 * V.col(seg.node + 1);
-    r.lateral = seg.alpha1 * L.col(seg.node) + seg.alpha2 * L.col(seg.node + 1);
+    r.rail_z_m = r.segment.alpha1 * V.col(k).dot(q) + r.segment.alpha2 * V.col(k + 1).dot(q);
+    const double rail_y = r.segment.alpha1 * L.col(k).dot(q) + r.segment.alpha2 * L.col(k + 1).dot(q);
     const SimTK::Vec3 p =
         matter_.getMobilizedBody(w.wheelset).findStationLocationInGround(s, w.station);
     // The rail moving down (w < 0) opens the contact; the wheel moving down closes it.
-    r.compression_m = r.vertical.dot(q) - (p[2] - w.z_ref_m);
-    r.lateral_gap_m = r.lateral.dot(q) - (p[1] - w.y_ref_m);
+    r.compression_m = r.rail_z_m - (p[2] - w.z_ref_m);
+    r.lateral_gap_m = rail_y - (p[1] - w.y_ref_m);
     return r;
 }
 
@@ -101,11 +101,19 @@ void ModalBridgeForce::calcForce(const SimTK::State& s,
         c.lateral_N[i] = fy;
         if (!n.in_contact) ++c.wheels_off;
         // The vehicle's coordinates already carry the static load against
-        // gravity: the wheelset feels the change only. The rail feels all of it.
+        // gravity: the wheelset feels the change only. The rail feels all of it,
+        // spread over the segment's two nodes by eq. (12).
         matter_.getMobilizedBody(w.wheelset)
             .applyForceToBodyPoint(s, w.station, SimTK::Vec3(0, fy, n.force_N - w.static_load_N),
                                    body_forces);
-        c.modal_force -= n.force_N * r.vertical + fy * r.lateral;
+        const int k = r.segment.node;
+        const Eigen::MatrixXd& V = vertical_[w.rail_line];
+        const Eigen::MatrixXd& L = lateral_[w.rail_line];
+        for (const auto& [node, alpha] : {std::pair{k, r.segment.alpha1}, std::pair{k + 1, r.segment.alpha2}}) {
+            if (alpha == 0) continue;
+            c.modal_force.noalias() -= (alpha * n.force_N) * V.col(node);
+            if (fy != 0) c.modal_force.noalias() -= (alpha * fy) * L.col(node);
+        }
     }
     forces_.markCacheValueRealized(s, cache_);
 }
@@ -134,7 +142,7 @@ SimTK::Real ModalBridgeForce::calcPotentialEnergy(const SimTK::State& s) const {
         const WheelContact& w = wheels_[i];
         const WheelRail r = calcWheelRail(s, i, q);
         e += 0.5 * w.stiffness_N_m * r.compression_m * r.compression_m +
-             w.static_load_N * r.vertical.dot(q) +
+             w.static_load_N * r.rail_z_m +
              0.5 * w.lateral_stiffness_N_m * r.lateral_gap_m * r.lateral_gap_m;
     }
     return e;

@@ -71,8 +71,8 @@ public:
 
 private:
     struct WheelRail {
-        double compression_m, lateral_gap_m;
-        Eigen::VectorXd vertical, lateral;  // shapes at the wheel, per mode
+        RailSegment segment;  // where the wheel is on its rail line
+        double rail_z_m, compression_m, lateral_gap_m;
     };
     WheelRail calcWheelRail(const SimTK::State& s, int wheel, const Eigen::VectorXd& q) const;
 
