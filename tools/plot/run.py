@@ -43,7 +43,7 @@ def main():
         a.grid(alpha=0.3)
         a.legend(fontsize=7, ncol=5, loc="upper right")
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    fig.savefig(out, dpi=80)
     print("written:", out)
 
 
