@@ -50,7 +50,8 @@ ModalBridge selectModes(ModalBridge b, const Scenario& s) {
     return b;
 }
 
-void checkOutputs(const Scenario& s, const ModalBridge& b) {
+// The track and the outputs the scenario names, before the run starts.
+void checkBridge(const Scenario& s, const ModalBridge& b) {
     auto check = [&](const std::vector<std::string>& names, const char* key) {
         for (const std::string& n : names) {
             bool found = false;
@@ -60,6 +61,11 @@ void checkOutputs(const Scenario& s, const ModalBridge& b) {
                                                 s.bridge_file + " has no output '" + n + "'");
         }
     };
+    const std::string t = "track" + std::to_string(s.run.placement.track);
+    const bool single = b.rail_lines.size() == 1 && s.run.placement.track == 1;
+    if (!single && (b.findRailLine(t + "_left") < 0 || b.findRailLine(t + "_right") < 0))
+        throw InputError(s.file, 0, "track = " + std::to_string(s.run.placement.track) + ": the bridge " +
+                                        s.bridge_file + " has no rail lines " + t + "_left/_right");
     check(s.output.points, "points");
     check(s.output.strains, "strains");
     check(s.output.studs, "studs");
@@ -72,7 +78,7 @@ void run(const Options& o) {
               << " km/h over " << s.bridge_file << "\n";
     const ModalBridge bridge =
         selectModes(loadModalBridge(s.bridge_file, s.modes, s.cache_dir), s);
-    checkOutputs(s, bridge);
+    checkBridge(s, bridge);
     std::cerr << "  " << bridge.getModeCount() << " modes, " << bridge.frequency_hz[0] << " to "
               << bridge.frequency_hz[bridge.getModeCount() - 1] << " Hz\n";
     Results r;

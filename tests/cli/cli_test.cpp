@@ -290,6 +290,7 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
         {"lowpass_above_nyquist", "strains = []", "strains = []\nlowpass_hz = 600", "half of [solver] output_rate_hz"},
         {"unknown_solver_key", "[solver]", "[solver]\nintegrater = 1", "unknown key 'integrater' in [solver]"},
         {"damping_list_too_short", "", "damping_ratio = [0.02, 0.03]", ":1: damping_ratio: 2 ratios for modes = 10"},
+        {"no_such_track", "track = 1", "track = 2", "track = 2: the bridge"},
         {"damping_above_one", "", "damping_ratio = 1.5", ":1: damping_ratio: every ratio must be >= 0 and below 1"}};
     for (const Case& c : cases) {
         const std::string dir = ::testing::TempDir() + "/tb_bad_" + c.name;
