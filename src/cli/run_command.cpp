@@ -23,13 +23,13 @@ ModalBridge selectModes(ModalBridge b, const Scenario& s) {
     int n = b.getModeCount();
     if (s.modes.count > 0) {
         if (s.modes.count > n)
-            throw InputError(s.file, 0, "modes = " + std::to_string(s.modes.count) + ", but the bridge " +
+            throw InputError(s.file, s.findLine("modes"), "modes = " + std::to_string(s.modes.count) + ", but the bridge " +
                                             s.bridge_file + " has " + std::to_string(n));
         n = s.modes.count;
     } else {
         n = 0;
         while (n < b.getModeCount() && b.frequency_hz[n] <= s.modes.fmax_hz) ++n;
-        if (n == 0) throw InputError(s.file, 0, "fmax_hz: the bridge has no mode below it");
+        if (n == 0) throw InputError(s.file, s.findLine("fmax_hz"), "fmax_hz: the bridge has no mode below it");
     }
     b.frequency_hz.conservativeResize(n);
     b.damping_ratio.conservativeResize(n);
@@ -37,7 +37,7 @@ ModalBridge selectModes(ModalBridge b, const Scenario& s) {
         b.damping_ratio.setConstant(s.damping_ratio[0]);
     } else if (!s.damping_ratio.empty()) {
         if (static_cast<int>(s.damping_ratio.size()) != n)
-            throw InputError(s.file, 0, "damping_ratio: " + std::to_string(s.damping_ratio.size()) +
+            throw InputError(s.file, s.findLine("damping_ratio"), "damping_ratio: " + std::to_string(s.damping_ratio.size()) +
                                             " ratios for " + std::to_string(n) + " modes");
         b.damping_ratio = Eigen::Map<const Eigen::VectorXd>(s.damping_ratio.data(), n);
     }
@@ -57,14 +57,14 @@ void checkBridge(const Scenario& s, const ModalBridge& b) {
             bool found = false;
             for (const RecoveryRow& r : b.outputs) found = found || r.name == n;
             if (!found)
-                throw InputError(s.file, 0, std::string("[output] ") + key + ": the bridge " +
+                throw InputError(s.file, s.findLine(std::string("output.") + key), std::string("[output] ") + key + ": the bridge " +
                                                 s.bridge_file + " has no output '" + n + "'");
         }
     };
     const std::string t = "track" + std::to_string(s.run.placement.track);
     const bool single = b.rail_lines.size() == 1 && s.run.placement.track == 1;
     if (!single && (b.findRailLine(t + "_left") < 0 || b.findRailLine(t + "_right") < 0))
-        throw InputError(s.file, 0, "track = " + std::to_string(s.run.placement.track) + ": the bridge " +
+        throw InputError(s.file, s.findLine("track"), "track = " + std::to_string(s.run.placement.track) + ": the bridge " +
                                         s.bridge_file + " has no rail lines " + t + "_left/_right");
     check(s.output.points, "points");
     check(s.output.strains, "strains");
@@ -90,7 +90,7 @@ void run(const Options& o) {
         std::cerr << "\ntrainbridge run: " << e.what() << "; nothing written\n";
         throw CommandFailed{3};
     } catch (const std::invalid_argument& e) {
-        throw InputError(s.file, 0, e.what());
+        throw InputError(s.file, s.findLine("solver.integrator"), e.what());
     }
     writeRunOutputs(r, bridge, s, o.output_dir);
     std::cerr << "\r  simulated " << r.time_s[r.time_s.size() - 1] << " s in " << r.wall_time_s

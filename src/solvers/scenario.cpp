@@ -30,6 +30,13 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
                 "the scenario");
     Scenario s;
     s.file = r.getPath();
+    auto note = [&](const toml::table& t, const std::string& prefix) {
+        for (const auto& [key, node] : t)
+            s.key_lines[prefix + std::string(key.str())] = static_cast<int>(node.source().begin.line);
+    };
+    note(root, "");
+    for (const char* table : {"contact", "solver", "output"})
+        if (const toml::table* t = root[table].as_table()) note(*t, std::string(table) + ".");
     auto path = [&](const char* key) {
         return (dir / r.require<std::string>(root, key, "the scenario")).lexically_normal().string();
     };

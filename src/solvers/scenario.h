@@ -8,7 +8,7 @@
 #include "bridge/modal_solver.h"
 #include "solvers/monolithic_solver.h"
 
-#include <optional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,6 +31,13 @@ struct Scenario {
     std::string solver = "monolithic";
     RunSettings run;
     OutputSettings output;
+    // Line of each key given ("modes", "output.points", ...), for errors found
+    // once the bridge is loaded; 0 when absent.
+    std::map<std::string, int> key_lines;
+    int findLine(const std::string& key) const {
+        const auto it = key_lines.find(key);
+        return it == key_lines.end() ? 0 : it->second;
+    }
 };
 
 Scenario readScenario(const std::string& path);

@@ -282,15 +282,15 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
         {"missing_train", "quarter_car_train.toml", "no_such_train.toml", "no_such_train.toml"},
         {"zero_speed", "speed_kmh = 100", "speed_kmh = 0", ":4: the scenario.speed_kmh must be positive"},
         {"negative_speed", "speed_kmh = 100", "speed_kmh = -50", "speed_kmh must be positive"},
-        {"too_many_modes", "modes = 10", "modes = 11", "modes = 11, but the bridge"},
+        {"too_many_modes", "modes = 10", "modes = 11", ":5: modes = 11, but the bridge"},
         {"bad_integrator", "\"rk-merson\"", "\"euler\"", ":14: [solver] integrator: expected"},
         {"huge_step", "max_step_s = 1e-3", "max_step_s = 0.5", ":16: [solver]: a step above 0.1 s"},
         {"bad_accuracy", "accuracy = 1e-6", "accuracy = 2", ":15: [solver] accuracy must be below 1"},
-        {"unknown_point", "[\"midspan\"]", "[\"quarter\"]", "has no output 'quarter'"},
+        {"unknown_point", "[\"midspan\"]", "[\"quarter\"]", ":20: [output] points: the bridge"},
         {"lowpass_above_nyquist", "strains = []", "strains = []\nlowpass_hz = 600", "half of [solver] output_rate_hz"},
         {"unknown_solver_key", "[solver]", "[solver]\nintegrater = 1", "unknown key 'integrater' in [solver]"},
         {"damping_list_too_short", "", "damping_ratio = [0.02, 0.03]", ":1: damping_ratio: 2 ratios for modes = 10"},
-        {"no_such_track", "track = 1", "track = 2", "track = 2: the bridge"},
+        {"no_such_track", "track = 1", "track = 2", ":6: track = 2: the bridge"},
         {"damping_above_one", "", "damping_ratio = 1.5", ":1: damping_ratio: every ratio must be >= 0 and below 1"}};
     for (const Case& c : cases) {
         const std::string dir = ::testing::TempDir() + "/tb_bad_" + c.name;
