@@ -33,5 +33,7 @@ trainbridge_test(bridge_tests
   bridge/viaduct_model_test.cpp
   bridge/modal_bridge_test.cpp
 )
-trainbridge_test(coupling_tests coupling/monolithic_solver_test.cpp)
+trainbridge_test(coupling_tests coupling/wheel_rail_contact_test.cpp
+  coupling/monolithic_solver_test.cpp)
+trainbridge_test(signal_tests signal/lowpass_test.cpp)
 trainbridge_test(oma_tests oma/ssi_cov_test.cpp oma/ambient_test.cpp)
