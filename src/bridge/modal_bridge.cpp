@@ -143,10 +143,35 @@ int ModalBridge::findRailLine(const std::string& line) const {
     return -1;
 }
 
-const RecoveryRow& ModalBridge::findOutput(const std::string& output) const {
+std::pair<int, int> ModalBridge::findTrackRails(int track) const {
+    const std::string t = "track" + std::to_string(track);
+    const int left = findRailLine(t + "_left"), right = findRailLine(t + "_right");
+    if (left >= 0 && right >= 0) return {left, right};
+    if (rail_lines.size() == 1 && track == 1) return {0, 0};
+    return {-1, -1};
+}
+
+const RecoveryRow* ModalBridge::lookupOutput(const std::string& output) const {
     for (const RecoveryRow& r : outputs)
-        if (r.name == output) return r;
+        if (r.name == output) return &r;
+    return nullptr;
+}
+
+const RecoveryRow& ModalBridge::findOutput(const std::string& output) const {
+    if (const RecoveryRow* r = lookupOutput(output)) return *r;
     throw InputError(name, 0, "no output named '" + output + "' in the bridge");
+}
+
+ModalBridge keepModes(ModalBridge b, int n) {
+    b.frequency_hz.conservativeResize(n);
+    b.damping_ratio.conservativeResize(n);
+    b.descriptions.resize(std::min<size_t>(b.descriptions.size(), n));
+    for (RailLine& l : b.rail_lines) {
+        l.vertical_m.conservativeResize(Eigen::NoChange, n);
+        l.lateral_m.conservativeResize(Eigen::NoChange, n);
+    }
+    for (RecoveryRow& r : b.outputs) r.row.conservativeResize(n);
+    return b;
 }
 
 void writeModalFile(const ModalBridge& b, const std::string& path) {

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tb {
@@ -50,8 +51,17 @@ struct ModalBridge {
     Eigen::RowVectorXd calcVerticalShapesAt(int line, double x_m) const;
     Eigen::RowVectorXd calcLateralShapesAt(int line, double x_m) const;
     int findRailLine(const std::string& name) const;  // -1 when absent
-    const RecoveryRow& findOutput(const std::string& name) const;  // throws if absent
+    // The rail lines a train on `track` (1, 2, ...) runs on, left and right:
+    // trackN_left/_right, or a bridge's only line (twice) for track 1;
+    // {-1, -1} when the bridge has neither.
+    std::pair<int, int> findTrackRails(int track) const;
+    const RecoveryRow* lookupOutput(const std::string& name) const;  // nullptr if absent
+    const RecoveryRow& findOutput(const std::string& name) const;    // throws if absent
 };
+
+// The first `count` modes of a bridge (count <= its mode count), every
+// per-mode array cut to them.
+ModalBridge keepModes(ModalBridge bridge, int count);
 
 // Writes the versioned modal file (JSON, format in docs/bridge.md); a failed
 // write leaves no file. Reading checks every size against the mode count.

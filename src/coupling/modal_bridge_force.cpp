@@ -10,8 +10,9 @@ ModalBridgeForce::ModalBridgeForce(const SimTK::GeneralForceSubsystem& forces,
                                    double speed_m_s, double front_x0_m)
     : forces_(forces), matter_(matter), bridge_(bridge), wheels_(std::move(wheels)),
       speed_m_s_(speed_m_s), front_x0_m_(front_x0_m) {
-    omega_ = 2 * M_PI * bridge.frequency_hz;
-    two_zeta_omega_ = 2 * bridge.damping_ratio.cwiseProduct(omega_);
+    const Eigen::VectorXd omega = 2 * M_PI * bridge.frequency_hz;
+    omega2_ = omega.cwiseAbs2();
+    two_zeta_omega_ = 2 * bridge.damping_ratio.cwiseProduct(omega);
     for (const RailLine& line : bridge.rail_lines) {
         vertical_.push_back(line.vertical_m.transpose());
         lateral_.push_back(line.lateral_m.transpose());
@@ -31,11 +32,14 @@ void ModalBridgeForce::realizeTopology(SimTK::State& state) const {
 
 namespace {
 
-// n values of a subsystem's z (or zdot) from `first` on.
+// n values of a subsystem's z (or zdot) from `first` on, and back.
 Eigen::VectorXd readSlice(const SimTK::Vector& z, int first, int n) {
     Eigen::VectorXd out(n);
     for (int i = 0; i < n; ++i) out[i] = z[first + i];
     return out;
+}
+void writeSlice(SimTK::Vector& z, int first, const Eigen::VectorXd& values) {
+    for (int i = 0; i < values.size(); ++i) z[first + i] = values[i];
 }
 
 }  // namespace
@@ -55,11 +59,8 @@ Eigen::VectorXd ModalBridgeForce::getModalAccelerations(const SimTK::State& s) c
 void ModalBridgeForce::setModalState(SimTK::State& s, const Eigen::VectorXd& q,
                                      const Eigen::VectorXd& qdot) const {
     SimTK::Vector& z = forces_.updZ(s);
-    const int n = getModeCount();
-    for (int i = 0; i < n; ++i) {
-        z[z0_ + i] = q[i];
-        z[z0_ + n + i] = qdot[i];
-    }
+    writeSlice(z, z0_, q);
+    writeSlice(z, z0_ + getModeCount(), qdot);
 }
 
 double ModalBridgeForce::findWheelX(const SimTK::State& s, int wheel) const {
@@ -126,18 +127,15 @@ void ModalBridgeForce::realizeAcceleration(const SimTK::State& s) const {
     const Eigen::VectorXd q = getModalCoordinates(s), qdot = getModalVelocities(s);
     const Eigen::VectorXd qddot = getCouplingCache(s).modal_force -
                                   two_zeta_omega_.cwiseProduct(qdot) -
-                                  omega_.cwiseAbs2().cwiseProduct(q);
+                                  omega2_.cwiseProduct(q);
     SimTK::Vector& zdot = forces_.updZDot(s);
-    const int n = getModeCount();
-    for (int i = 0; i < n; ++i) {
-        zdot[z0_ + i] = qdot[i];
-        zdot[z0_ + n + i] = qddot[i];
-    }
+    writeSlice(zdot, z0_, qdot);
+    writeSlice(zdot, z0_ + getModeCount(), qddot);
 }
 
 SimTK::Real ModalBridgeForce::calcPotentialEnergy(const SimTK::State& s) const {
     const Eigen::VectorXd q = getModalCoordinates(s);
-    double e = 0.5 * omega_.cwiseAbs2().dot(q.cwiseAbs2());
+    double e = 0.5 * omega2_.dot(q.cwiseAbs2());
     for (int i = 0; i < getWheelCount(); ++i) {
         const WheelContact& w = wheels_[i];
         const WheelRail r = calcWheelRail(s, i, q);

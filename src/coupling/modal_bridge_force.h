@@ -54,7 +54,7 @@ public:
     const BridgeCouplingCache& getCouplingCache(const SimTK::State& s) const;  // Stage::Dynamics
     double findWheelX(const SimTK::State& s, int wheel) const;
     double calcBridgeKineticEnergy(const SimTK::State& s) const;
-    int getModeCount() const { return omega_.size(); }
+    int getModeCount() const { return omega2_.size(); }
     int getWheelCount() const { return wheels_.size(); }
     double getStaticLoad(int wheel) const { return wheels_[wheel].static_load_N; }
     SimTK::ZIndex getFirstZIndex() const { return z0_; }
@@ -81,7 +81,7 @@ private:
     const ModalBridge& bridge_;
     std::vector<WheelContact> wheels_;
     double speed_m_s_, front_x0_m_;
-    Eigen::VectorXd omega_, two_zeta_omega_;
+    Eigen::VectorXd omega2_, two_zeta_omega_;
     // Rail-line shapes as modes x nodes: a node's shapes are contiguous.
     std::vector<Eigen::MatrixXd> vertical_, lateral_;
     // Set in realizeTopology: mutable because Simbody's topology hook is const.

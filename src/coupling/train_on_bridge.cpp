@@ -25,21 +25,21 @@ TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
     : matter_(system_), forces_(system_) {
     // The wheels of a wheelset run on the track's left and right rails, or both on the
     // bridge's only line.
-    int left = bridge.findRailLine("track" + std::to_string(placement.track) + "_left");
-    int right = bridge.findRailLine("track" + std::to_string(placement.track) + "_right");
-    double half_spacing = kHalfContactSpacing_m;
-    if (left >= 0 && right >= 0) {
-        half_spacing = 0.5 * (bridge.rail_lines[left].y_m - bridge.rail_lines[right].y_m);
-    } else if (bridge.rail_lines.size() == 1 && placement.track == 1) {
-        left = right = 0;
-    } else {
+    const auto [left, right] = bridge.findTrackRails(placement.track);
+    if (left < 0)
         throw InputError(bridge.name, 0, "the bridge has no rail lines track" +
                                              std::to_string(placement.track) + "_left/_right");
-    }
+    const double half_spacing = left != right
+                                    ? 0.5 * (bridge.rail_lines[left].y_m - bridge.rail_lines[right].y_m)
+                                    : kHalfContactSpacing_m;
 
     const std::vector<Axle> axles = train.findAxles();
     const double lead = axles.front().distance_from_front_m;
     last_axle_m_ = axles.back().distance_from_front_m - lead;
+    // Static wheel loads: once per vehicle type.
+    std::vector<StaticEquilibrium> equilibria;
+    for (const VehicleType& t : train.types)
+        equilibria.push_back(calcStaticEquilibrium(t.spec, assembleLinearModel(t.spec)));
     std::vector<WheelContact> wheels;
     for (int v = 0; v < static_cast<int>(train.vehicles.size()); ++v) {
         const VehicleType& type = train.types[train.vehicles[v].type];
@@ -53,7 +53,7 @@ TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
             if (spec.bodies[b].mass_kg > spec.bodies[heaviest].mass_kg) heaviest = b;
         car_bodies_.push_back(mobods[heaviest]);
 
-        const StaticEquilibrium eq = calcStaticEquilibrium(spec, assembleLinearModel(spec));
+        const StaticEquilibrium& eq = equilibria[train.vehicles[v].type];
         const std::vector<int> wheelsets = spec.findWheelsets();
         for (size_t k = 0; k < wheelsets.size(); ++k) {
             const RigidBodySpec& ws = spec.bodies[wheelsets[k]];
@@ -73,6 +73,8 @@ TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
                 w.lateral_stiffness_N_m = contact.lateral_stiffness_N_m;
                 wheels.push_back(w);
                 wheel_vehicle_.push_back(v);
+                wheel_names_.push_back("v" + std::to_string(v + 1) + "_ws" + std::to_string(k + 1) +
+                                       (side > 0 ? "_left" : "_right"));
             }
         }
     }

@@ -43,8 +43,10 @@ public:
     // The body of each vehicle that carries its passengers (its heaviest).
     const SimTK::MobilizedBody& getCarBody(int vehicle) const;
     int getVehicleCount() const { return car_bodies_.size(); }
-    // Where the wheel is along the train (the leading axle at 0) and which vehicle it is on.
+    // Per wheel (two per wheelset, left first, in the ModalBridgeForce's order): its vehicle.
     const std::vector<int>& getWheelVehicles() const { return wheel_vehicle_; }
+    // vN_wsK_left / _right: vehicle N from the front, its K-th wheelset.
+    const std::vector<std::string>& getWheelNames() const { return wheel_names_; }
     double getLastAxleOffset_m() const { return last_axle_m_; }  // behind the leading axle, > 0
 
     // The static equilibrium on the rigid approach, realized to Stage::Model,
@@ -58,6 +60,7 @@ private:
     const ModalBridgeForce* bridge_force_ = nullptr;  // owned by forces_
     std::vector<SimTK::MobilizedBodyIndex> car_bodies_;
     std::vector<int> wheel_vehicle_;
+    std::vector<std::string> wheel_names_;
     double last_axle_m_ = 0;
     Eigen::VectorXd z_weights_;
 };

@@ -10,14 +10,9 @@
 #include "solvers/results.h"
 #include "solvers/scenario.h"
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 
 namespace tb {
-
-nlohmann::json calcSummary(const Results& r, const ModalBridge& bridge, const OutputSettings& o,
-                           double output_rate_hz);
 
 // Every file is written whole or not at all.
 void writeRunOutputs(const Results& r, const ModalBridge& bridge, const Scenario& s,

@@ -66,6 +66,7 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
     r.wheel_normal_N.resize(samples, wheels);
     r.wheel_lateral_N.resize(samples, wheels);
     r.wheel_vehicle = system.getWheelVehicles();
+    r.wheel_names = system.getWheelNames();
     for (const TrainVehicle& v : train.vehicles) r.vehicle_type.push_back(train.types[v.type].name);
 
     SimTK::State state = system.makeInitialState();

@@ -23,6 +23,7 @@ struct Results {
     Eigen::MatrixXd wheel_lateral_N;        // rail on wheel, y left
     std::vector<double> wheel_static_N;     // per wheel
     std::vector<int> wheel_vehicle;         // per wheel
+    std::vector<std::string> wheel_names;   // per wheel: v1_ws1_left, ...
     std::vector<std::string> vehicle_type;  // per vehicle
     int lost_contact_samples = 0;           // samples with at least one wheel off its rail
     long steps = 0, realizations = 0;       // the integrator's cost

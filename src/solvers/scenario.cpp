@@ -1,5 +1,6 @@
 #include "solvers/scenario.h"
 
+#include "bridge/bridge_loader.h"
 #include "io/toml_reader.h"
 #include "solvers/default_scenario.h"
 
@@ -115,9 +116,6 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
     }
 
     OutputSettings& o = s.output;
-    o.points = {"2B08Z", "2C06Z", "2C12Z"};
-    o.strains = {"2S16"};
-    o.studs = {"stud_2_quarter"};
     if (const toml::table* t = root["output"].as_table()) {
         r.checkKeys(*t, {"lowpass_hz", "points", "strains", "studs"}, "[output]");
         o.lowpass_hz = r.get<double>(*t, "lowpass_hz", o.lowpass_hz, "[output]");
@@ -152,6 +150,47 @@ Scenario readDefaultScenario() {
     Scenario s = parseScenario(reader, root, std::filesystem::path(kDefaultScenarioPath).parent_path());
     s.file = "(embedded default, " + std::string(kDefaultScenarioPath) + ")";
     return s;
+}
+
+ModalBridge loadScenarioBridge(const Scenario& s) {
+    ModalBridge b = loadModalBridge(s.bridge_file, s.modes, s.cache_dir);
+    auto fail = [&](const std::string& key, const std::string& what) -> void {
+        throw InputError(s.file, s.findLine(key), what);
+    };
+    // Files that carry their own modes must carry enough.
+    int n = b.getModeCount();
+    if (s.modes.count > 0) {
+        if (s.modes.count > n)
+            fail("modes", "modes = " + std::to_string(s.modes.count) + ", but the bridge " +
+                              s.bridge_file + " has " + std::to_string(n));
+        n = s.modes.count;
+    } else {
+        n = 0;
+        while (n < b.getModeCount() && b.frequency_hz[n] <= s.modes.fmax_hz) ++n;
+        if (n == 0) fail("fmax_hz", "fmax_hz: the bridge has no mode below it");
+    }
+    b = keepModes(std::move(b), n);
+    if (s.damping_ratio.size() == 1) {
+        b.damping_ratio.setConstant(s.damping_ratio[0]);
+    } else if (!s.damping_ratio.empty()) {
+        if (static_cast<int>(s.damping_ratio.size()) != n)
+            fail("damping_ratio", "damping_ratio: " + std::to_string(s.damping_ratio.size()) +
+                                      " ratios for " + std::to_string(n) + " modes");
+        b.damping_ratio = Eigen::Map<const Eigen::VectorXd>(s.damping_ratio.data(), n);
+    }
+
+    const int track = s.run.placement.track;
+    if (b.findTrackRails(track).first < 0)
+        fail("track", "track = " + std::to_string(track) + ": the bridge " + s.bridge_file +
+                          " has no rail lines track" + std::to_string(track) + "_left/_right");
+    for (const auto& [key, names] : {std::pair{"points", &s.output.points},
+                                     std::pair{"strains", &s.output.strains},
+                                     std::pair{"studs", &s.output.studs}})
+        for (const std::string& name : *names)
+            if (!b.lookupOutput(name))
+                fail(std::string("output.") + key, std::string("[output] ") + key + ": the bridge " +
+                                                        s.bridge_file + " has no output '" + name + "'");
+    return b;
 }
 
 }  // namespace tb

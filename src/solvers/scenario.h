@@ -5,6 +5,7 @@
 // viaduct, 300 modes.
 #pragma once
 
+#include "bridge/modal_bridge.h"
 #include "bridge/modal_solver.h"
 #include "solvers/monolithic_solver.h"
 
@@ -16,9 +17,10 @@ namespace tb {
 
 struct OutputSettings {
     double lowpass_hz = 30;                 // EN 1990 A2: deck accelerations up to 30 Hz
-    std::vector<std::string> points;        // displacement and acceleration rows (e.g. 2B08Z)
-    std::vector<std::string> strains;       // e.g. 2S16
-    std::vector<std::string> studs;         // e.g. stud_2_quarter
+    // Displacement and acceleration rows, strain gauges, stud forces.
+    std::vector<std::string> points = {"2B08Z", "2C06Z", "2C12Z"};
+    std::vector<std::string> strains = {"2S16"};
+    std::vector<std::string> studs = {"stud_2_quarter"};
 };
 
 struct Scenario {
@@ -42,5 +44,10 @@ struct Scenario {
 
 Scenario readScenario(const std::string& path);
 Scenario readDefaultScenario();
+
+// The bridge as the scenario asks for it: its modes (the first N, or up to
+// fmax) with the scenario's damping, checked to have the track's rail lines
+// and every output named. InputError names the scenario's key and line.
+ModalBridge loadScenarioBridge(const Scenario& s);
 
 }  // namespace tb
