@@ -31,12 +31,21 @@ add_library(trainbridge_core STATIC
   oma/records_reader.cpp
   oma/ambient.cpp
   coupling/wheel_rail_contact.cpp
+  coupling/rail_shapes.cpp
+  coupling/train_wheels.cpp
   coupling/modal_bridge_force.cpp
   coupling/train_on_bridge.cpp
+  solvers/run_settings.cpp
   solvers/monolithic_solver.cpp
+  solvers/rail_following_vehicle.cpp
+  solvers/staggered_solver.cpp
+  solvers/moving_load_solver.cpp
+  solvers/run_solver.cpp
   solvers/scenario.cpp
   signal/lowpass.cpp
+  signal/spectrum.cpp
   output/run_outputs.cpp
+  output/compare_outputs.cpp
 )
 # The default scenario is embedded in the command; its paths stay relative
 # to where it lives in the source tree.
@@ -50,7 +59,7 @@ target_include_directories(trainbridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(trainbridge_core SYSTEM PUBLIC ${Simbody_INCLUDE_DIR}
   ${urdfdom_INCLUDE_DIRS} ${SPECTRA_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(trainbridge_core
-  PRIVATE nlohmann_json::nlohmann_json
+  PUBLIC nlohmann_json::nlohmann_json
   PUBLIC Eigen3::Eigen ${Simbody_LIBRARIES} trainbridge_warnings
   PRIVATE ${CHOLMOD_LIBRARY}
   PRIVATE ${urdfdom_LIBRARIES} PkgConfig::TINYXML
@@ -59,6 +68,7 @@ target_link_libraries(trainbridge_core
 add_executable(trainbridge
   cli/main.cpp
   cli/run_command.cpp
+  cli/compare_command.cpp
   cli/vehicle_modes_command.cpp
   cli/train_info_command.cpp
   cli/bridge_modes_command.cpp

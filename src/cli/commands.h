@@ -1,6 +1,11 @@
 // Each subcommand registers itself on the CLI11 app; its callback does the work.
 #pragma once
 
+#include "bridge/modal_bridge.h"
+#include "solvers/results.h"
+#include "solvers/scenario.h"
+#include "vehicle/consist.h"
+
 #include <CLI/CLI.hpp>
 
 namespace tb::cli {
@@ -11,10 +16,16 @@ struct CommandFailed {
 };
 
 void addRunCommand(CLI::App& app);
+void addCompareCommand(CLI::App& app);
 void addVehicleModesCommand(CLI::App& app);
 void addTrainInfoCommand(CLI::App& app);
 void addBridgeModesCommand(CLI::App& app);
 void addOmaCommand(CLI::App& app);
 void addAmbientCommand(CLI::App& app);
+
+// One solver on a scenario, with a progress line; a diverging run says why
+// and ends the command with exit code 3.
+Results runScenarioSolver(const Scenario& s, const std::string& solver, const Train& train,
+                          const ModalBridge& bridge, const char* command);
 
 }  // namespace tb::cli

@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
     CLI::App app{"trainbridge: railway train-bridge dynamic interaction (Simbody)"};
     app.require_subcommand(1);
     tb::cli::addRunCommand(app);
+    tb::cli::addCompareCommand(app);
     tb::cli::addVehicleModesCommand(app);
     tb::cli::addTrainInfoCommand(app);
     tb::cli::addBridgeModesCommand(app);

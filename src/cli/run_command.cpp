@@ -2,7 +2,7 @@
 
 #include "io/input_error.h"
 #include "output/run_outputs.h"
-#include "solvers/monolithic_solver.h"
+#include "solvers/run_solver.h"
 #include "solvers/scenario.h"
 #include "vehicle/consist.h"
 
@@ -13,28 +13,19 @@ namespace tb::cli {
 namespace {
 
 struct Options {
-    std::string scenario, output_dir = "out";
+    std::string scenario, output_dir = "out", solver;
 };
 
 void run(const Options& o) {
-    const Scenario s = o.scenario.empty() ? readDefaultScenario() : readScenario(o.scenario);
+    Scenario s = o.scenario.empty() ? readDefaultScenario() : readScenario(o.scenario);
+    if (!o.solver.empty()) s.solver = o.solver;
     const Train train = readTrain(s.train_file);
     std::cerr << "trainbridge run: " << s.file << "\n  " << train.name << " at " << s.speed_kmh
-              << " km/h over " << s.bridge_file << "\n";
+              << " km/h over " << s.bridge_file << ", " << s.solver << " solver\n";
     const ModalBridge bridge = loadScenarioBridge(s);
     std::cerr << "  " << bridge.getModeCount() << " modes, " << bridge.frequency_hz[0] << " to "
               << bridge.frequency_hz[bridge.getModeCount() - 1] << " Hz\n";
-    Results r;
-    try {
-        r = runMonolithic(train, bridge, s.run, [](double t, double t_end) {
-            std::fprintf(stderr, "\r  t = %.2f of %.2f s", t, t_end);
-        });
-    } catch (const SimulationDiverged& e) {
-        std::cerr << "\ntrainbridge run: " << e.what() << "; nothing written\n";
-        throw CommandFailed{3};
-    } catch (const std::invalid_argument& e) {
-        throw InputError(s.file, s.findLine("solver.integrator"), e.what());
-    }
+    const Results r = runScenarioSolver(s, s.solver, train, bridge, "run");
     writeRunOutputs(r, bridge, s, o.output_dir);
     std::cerr << "\r  simulated " << r.time_s[r.time_s.size() - 1] << " s in " << r.wall_time_s
               << " s of wall time; results in " << o.output_dir << "/\n";
@@ -42,14 +33,27 @@ void run(const Options& o) {
 
 }  // namespace
 
+Results runScenarioSolver(const Scenario& s, const std::string& solver, const Train& train,
+                          const ModalBridge& bridge, const char* command) {
+    try {
+        return runSolver(solver, train, bridge, s.run, [](double t, double t_end) {
+            std::fprintf(stderr, "\r  t = %.2f of %.2f s", t, t_end);
+        });
+    } catch (const SimulationDiverged& e) {
+        std::cerr << "\ntrainbridge " << command << ": " << solver << ": " << e.what() << "; nothing written\n";
+        throw CommandFailed{3};
+    }
+}
+
 void addRunCommand(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand(
-        "run", "Simulate a train crossing a bridge (monolithic Simbody solver)");
+    CLI::App* cmd = app.add_subcommand("run", "Simulate a train crossing a bridge");
     auto o = std::make_shared<Options>();
     cmd->add_option("scenario", o->scenario,
                     "Scenario file (TOML); without one, the embedded default "
                     "(ETR500Y at 288 km/h over the Sesia viaduct)");
     cmd->add_option("-o,--output", o->output_dir, "Output directory (default out)");
+    cmd->add_option("--solver", o->solver, "monolithic, staggered or moving-load (default: the scenario's)")
+        ->check(CLI::IsMember(getSolverNames()));
     cmd->callback([o] { run(*o); });
 }
 

@@ -8,15 +8,11 @@ ModalBridgeForce::ModalBridgeForce(const SimTK::GeneralForceSubsystem& forces,
                                    const SimTK::SimbodyMatterSubsystem& matter,
                                    const ModalBridge& bridge, std::vector<WheelContact> wheels,
                                    double speed_m_s, double front_x0_m)
-    : forces_(forces), matter_(matter), bridge_(bridge), wheels_(std::move(wheels)),
-      speed_m_s_(speed_m_s), front_x0_m_(front_x0_m) {
+    : forces_(forces), matter_(matter), wheels_(std::move(wheels)),
+      speed_m_s_(speed_m_s), front_x0_m_(front_x0_m), rail_(bridge) {
     const Eigen::VectorXd omega = 2 * M_PI * bridge.frequency_hz;
     omega2_ = omega.cwiseAbs2();
     two_zeta_omega_ = 2 * bridge.damping_ratio.cwiseProduct(omega);
-    for (const RailLine& line : bridge.rail_lines) {
-        vertical_.push_back(line.vertical_m.transpose());
-        lateral_.push_back(line.lateral_m.transpose());
-    }
 }
 
 void ModalBridgeForce::realizeTopology(SimTK::State& state) const {
@@ -71,12 +67,9 @@ ModalBridgeForce::WheelRail ModalBridgeForce::calcWheelRail(const SimTK::State& 
                                                             const Eigen::VectorXd& q) const {
     const WheelContact& w = wheels_[i];
     WheelRail r;
-    r.segment = findRailSegment(bridge_.rail_lines[w.rail_line], findWheelX(s, i));
-    const int k = r.segment.node;
-    const Eigen::MatrixXd& V = vertical_[w.rail_line];
-    const Eigen::MatrixXd& L = lateral_[w.rail_line];
-    r.rail_z_m = r.segment.alpha1 * V.col(k).dot(q) + r.segment.alpha2 * V.col(k + 1).dot(q);
-    const double rail_y = r.segment.alpha1 * L.col(k).dot(q) + r.segment.alpha2 * L.col(k + 1).dot(q);
+    r.point = rail_.findPoint(w.rail_line, findWheelX(s, i));
+    r.rail_z_m = rail_.calcVertical(r.point, q);
+    const double rail_y = rail_.calcLateral(r.point, q);
     const SimTK::Vec3 p =
         matter_.getMobilizedBody(w.wheelset).findStationLocationInGround(s, w.station);
     // The rail moving down (w < 0) opens the contact; the wheel moving down closes it.
@@ -107,14 +100,7 @@ void ModalBridgeForce::calcForce(const SimTK::State& s,
         matter_.getMobilizedBody(w.wheelset)
             .applyForceToBodyPoint(s, w.station, SimTK::Vec3(0, fy, n.force_N - w.static_load_N),
                                    body_forces);
-        const int k = r.segment.node;
-        const Eigen::MatrixXd& V = vertical_[w.rail_line];
-        const Eigen::MatrixXd& L = lateral_[w.rail_line];
-        for (const auto& [node, alpha] : {std::pair{k, r.segment.alpha1}, std::pair{k + 1, r.segment.alpha2}}) {
-            if (alpha == 0) continue;
-            c.modal_force.noalias() -= (alpha * n.force_N) * V.col(node);
-            if (fy != 0) c.modal_force.noalias() -= (alpha * fy) * L.col(node);
-        }
+        rail_.addLoad(r.point, -fy, -n.force_N, c.modal_force);
     }
     forces_.markCacheValueRealized(s, cache_);
 }

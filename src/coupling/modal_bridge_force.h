@@ -12,6 +12,7 @@
 #pragma once
 
 #include "bridge/modal_bridge.h"
+#include "coupling/rail_shapes.h"
 
 #include <Eigen/Core>
 #include <Simbody.h>
@@ -71,19 +72,17 @@ public:
 
 private:
     struct WheelRail {
-        RailSegment segment;  // where the wheel is on its rail line
+        RailShapes::Point point;  // where the wheel is on its rail line
         double rail_z_m, compression_m, lateral_gap_m;
     };
     WheelRail calcWheelRail(const SimTK::State& s, int wheel, const Eigen::VectorXd& q) const;
 
     const SimTK::GeneralForceSubsystem& forces_;
     const SimTK::SimbodyMatterSubsystem& matter_;
-    const ModalBridge& bridge_;
     std::vector<WheelContact> wheels_;
     double speed_m_s_, front_x0_m_;
     Eigen::VectorXd omega2_, two_zeta_omega_;
-    // Rail-line shapes as modes x nodes: a node's shapes are contiguous.
-    std::vector<Eigen::MatrixXd> vertical_, lateral_;
+    RailShapes rail_;
     // Set in realizeTopology: mutable because Simbody's topology hook is const.
     mutable SimTK::ZIndex z0_;
     mutable SimTK::CacheEntryIndex cache_;

@@ -3,46 +3,30 @@
 #include "io/atomic_file.h"
 #include "signal/lowpass.h"
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <iomanip>
 
 namespace tb {
 namespace {
 
-struct Series {
-    std::string column;  // header, with its unit
-    Eigen::VectorXd values;
-};
+double calcPeak(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
 
-// The bridge's outputs over time, made from the modal histories once and
-// both summarised and written from the same values.
-struct BridgeHistories {
-    struct Point {
-        std::string name;
-        Eigen::VectorXd displacement, acceleration, filtered;
-    };
-    std::vector<Point> points;
-    std::vector<Series> strains, studs;  // named by their output
-};
+}  // namespace
 
-BridgeHistories calcBridgeHistories(const Results& r, const ModalBridge& b, const OutputSettings& o,
-                                    double rate_hz) {
+BridgeHistories calcBridgeHistories(const Results& r, const ModalBridge& b, const Scenario& s) {
+    const OutputSettings& o = s.output;
     BridgeHistories h;
     for (const std::string& p : o.points) {
         const Eigen::VectorXd row = b.findOutput(p).row.transpose();
         const Eigen::VectorXd a = r.qddot * row;
-        h.points.push_back({p, r.q * row, a, calcLowPass(a, rate_hz, o.lowpass_hz)});
+        h.points.push_back({p, r.q * row, a, calcLowPass(a, s.run.output_rate_hz, o.lowpass_hz)});
     }
     for (const std::string& p : o.strains) h.strains.push_back({p, r.q * b.findOutput(p).row.transpose()});
     for (const std::string& p : o.studs) h.studs.push_back({p, r.q * b.findOutput(p).row.transpose()});
     return h;
 }
 
-double calcPeak(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
-
-nlohmann::json summarise(const Results& r, const BridgeHistories& h) {
+nlohmann::json summariseRun(const Results& r, const BridgeHistories& h) {
     nlohmann::json j;
     j["solver"] = r.solver;
     j["speed_kmh"] = r.speed_m_s * 3.6;
@@ -75,8 +59,14 @@ nlohmann::json summarise(const Results& r, const BridgeHistories& h) {
     }
     j["lost_contact_samples"] = r.lost_contact_samples;
     j["integrator"] = {{"steps", r.steps}, {"realizations", r.realizations}};
+    if (r.solver == "staggered")
+        j["iterations"] = {{"mean_per_step", r.steps ? double(r.iterations) / r.steps : 0.0},
+                           {"max_per_step", r.max_step_iterations},
+                           {"unconverged_steps", r.unconverged_steps}};
     return j;
 }
+
+namespace {
 
 void writeCsv(const std::string& path, const std::string& what, const Eigen::VectorXd& t,
               const std::vector<Series>& series) {
@@ -97,7 +87,7 @@ void writeCsv(const std::string& path, const std::string& what, const Eigen::Vec
 void writeRunOutputs(const Results& r, const ModalBridge& b, const Scenario& sc,
                      const std::string& dir) {
     std::filesystem::create_directories(dir);
-    const BridgeHistories h = calcBridgeHistories(r, b, sc.output, sc.run.output_rate_hz);
+    const BridgeHistories h = calcBridgeHistories(r, b, sc);
     std::vector<Series> bridge, records;
     for (const BridgeHistories::Point& p : h.points) {
         bridge.push_back({p.name + "_displacement_m", p.displacement});
@@ -117,14 +107,15 @@ void writeRunOutputs(const Results& r, const ModalBridge& b, const Scenario& sc,
         vehicles.push_back({name + "vertical_acceleration_mps2", r.carbody_vertical_mps2.col(v)});
         vehicles.push_back({name + "lateral_acceleration_mps2", r.carbody_lateral_mps2.col(v)});
     }
-    writeCsv(dir + "/vehicles.csv", "car-body accelerations", r.time_s, vehicles);
+    if (!vehicles.empty())  // the moving-load model has no vehicles to write
+        writeCsv(dir + "/vehicles.csv", "car-body accelerations", r.time_s, vehicles);
     std::vector<Series> wheels;
     for (size_t w = 0; w < r.wheel_names.size(); ++w) {
         wheels.push_back({r.wheel_names[w] + "_normal_N", r.wheel_normal_N.col(w)});
         wheels.push_back({r.wheel_names[w] + "_lateral_N", r.wheel_lateral_N.col(w)});
     }
     writeCsv(dir + "/wheel_rail.csv", "wheel-rail forces", r.time_s, wheels);
-    const nlohmann::json summary = summarise(r, h);
+    const nlohmann::json summary = summariseRun(r, h);
     writeFileAtomically(dir + "/summary.json", "the run summary",
                         [&](std::ostream& f) { f << summary.dump(2) << "\n"; });
 }

@@ -10,9 +10,33 @@
 #include "solvers/results.h"
 #include "solvers/scenario.h"
 
+#include <nlohmann/json.hpp>
+
 #include <string>
+#include <vector>
 
 namespace tb {
+
+struct Series {
+    std::string column;  // header, with its unit
+    Eigen::VectorXd values;
+};
+
+// The bridge's outputs over time, made from the modal histories once and
+// both summarised and written from the same values.
+struct BridgeHistories {
+    struct Point {
+        std::string name;
+        Eigen::VectorXd displacement, acceleration, filtered;
+    };
+    std::vector<Point> points;
+    std::vector<Series> strains, studs;  // named by their output
+};
+BridgeHistories calcBridgeHistories(const Results& r, const ModalBridge& b, const Scenario& s);
+
+// What summary.json holds: peak values of the bridge outputs, the car bodies
+// and the wheel loads, and the solver's cost.
+nlohmann::json summariseRun(const Results& r, const BridgeHistories& h);
 
 // Every file is written whole or not at all.
 void writeRunOutputs(const Results& r, const ModalBridge& bridge, const Scenario& s,

@@ -40,18 +40,13 @@ std::string findBadState(const SimTK::State& s, const TrainOnBridge& system) {
 
 }  // namespace
 
-double calcEndTime(const RunSettings& s, double last_axle_offset_m, double bridge_length_m) {
-    const double travel = bridge_length_m - s.placement.front_x0_m + last_axle_offset_m;
-    return travel / s.placement.speed_m_s + s.free_vibration_s;
-}
-
 Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSettings& settings,
                       const std::function<void(double, double)>& progress) {
     const auto start = std::chrono::steady_clock::now();
     const TrainOnBridge system(train, bridge, settings.placement, settings.contact);
     const ModalBridgeForce& force = system.getBridgeForce();
     const double t_end = calcEndTime(settings, system.getLastAxleOffset_m(), bridge.length_m);
-    const int samples = static_cast<int>(std::floor(t_end * settings.output_rate_hz)) + 1;
+    const int samples = calcSampleCount(settings, t_end);
     const int n = bridge.getModeCount(), vehicles = system.getVehicleCount();
     const int wheels = force.getWheelCount();
 

@@ -27,6 +27,10 @@ struct Results {
     std::vector<std::string> vehicle_type;  // per vehicle
     int lost_contact_samples = 0;           // samples with at least one wheel off its rail
     long steps = 0, realizations = 0;       // the integrator's cost
+    // Staggered: iterations between the subsystems, in all and at most in a
+    // step, and the steps that reached the iteration limit unconverged.
+    long iterations = 0, unconverged_steps = 0;
+    int max_step_iterations = 0;
 };
 
 }  // namespace tb

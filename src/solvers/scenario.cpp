@@ -3,7 +3,9 @@
 #include "bridge/bridge_loader.h"
 #include "io/toml_reader.h"
 #include "solvers/default_scenario.h"
+#include "solvers/run_solver.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -27,7 +29,7 @@ std::vector<std::string> getStrings(const TomlReader& r, const toml::table& t, c
 Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::filesystem::path& dir) {
     r.checkKeys(root, {"train", "bridge", "speed_kmh", "modes", "fmax_hz", "damping_ratio",
                        "track", "approach_m", "free_vibration_s", "cache_dir", "contact",
-                       "solver", "output"},
+                       "solver", "staggered", "moving_load", "output"},
                 "the scenario");
     Scenario s;
     s.file = r.getPath();
@@ -36,7 +38,7 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
             s.key_lines[prefix + std::string(key.str())] = static_cast<int>(node.source().begin.line);
     };
     note(root, "");
-    for (const char* table : {"contact", "solver", "output"})
+    for (const char* table : {"contact", "solver", "staggered", "moving_load", "output"})
         if (const toml::table* t = root[table].as_table()) note(*t, std::string(table) + ".");
     auto path = [&](const char* key) {
         return (dir / r.require<std::string>(root, key, "the scenario")).lexically_normal().string();
@@ -92,11 +94,21 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
         r.fail(root.get("contact"), "contact: expected a table [contact]");
     }
 
-    if (const toml::table* t = root["solver"].as_table()) {
+    auto checkSolverName = [&](const toml::node* n) {
+        for (const std::string& name : getSolverNames())
+            if (s.solver == name) return;
+        r.fail(n, "solver: expected \"monolithic\", \"staggered\" or \"moving-load\", not \"" + s.solver + "\"");
+    };
+    auto checkStep = [&](const toml::table& t, const char* key, const std::string& where, double step) {
+        if (step > 0.1) r.fail(t.get(key), where + " " + key + ": a step above 0.1 s cannot resolve the bridge's modes");
+    };
+    if (const toml::node* n = root.get("solver"); n && n->is_string()) {
+        s.solver = *n->value<std::string>();  // solver = "staggered": the name alone
+        checkSolverName(n);
+    } else if (const toml::table* t = root["solver"].as_table()) {
         r.checkKeys(*t, {"name", "integrator", "accuracy", "max_step_s", "fixed_step_s", "output_rate_hz"}, "[solver]");
         s.solver = r.get<std::string>(*t, "name", "monolithic", "[solver]");
-        if (s.solver != "monolithic")
-            r.fail(t->get("name"), "[solver] name: only \"monolithic\" is built (staggered and moving-load are issue 5)");
+        checkSolverName(t->get("name"));
         IntegratorSettings& i = s.run.integrator;
         i.method = r.get<std::string>(*t, "integrator", i.method, "[solver]");
         if (i.method != "rk-merson" && i.method != "rk3" && i.method != "rk-feldberg" && i.method != "verlet")
@@ -108,21 +120,60 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
         if (t->get("max_step_s")) i.max_step_s = r.requirePositive(*t, "max_step_s", "[solver]");
         if (t->get("fixed_step_s")) i.fixed_step_s = r.requirePositive(*t, "fixed_step_s", "[solver]", true);
         if (t->get("output_rate_hz")) s.run.output_rate_hz = r.requirePositive(*t, "output_rate_hz", "[solver]");
-        if (i.fixed_step_s > 0.1 || i.max_step_s > 0.1)
-            r.fail(t->get(i.fixed_step_s > 0.1 ? "fixed_step_s" : "max_step_s"),
-                   "[solver]: a step above 0.1 s cannot resolve the bridge's modes");
+        checkStep(*t, "max_step_s", "[solver]", i.max_step_s);
+        checkStep(*t, "fixed_step_s", "[solver]", i.fixed_step_s);
     } else if (root.get("solver")) {
-        r.fail(root.get("solver"), "solver: expected a table [solver]");
+        r.fail(root.get("solver"), "solver: expected a name (\"staggered\") or a table [solver]");
     }
+    if (const toml::table* t = root["staggered"].as_table()) {
+        r.checkKeys(*t, {"step_s", "tolerance", "max_iterations"}, "[staggered]");
+        StaggeredSettings& g = s.run.staggered;
+        if (t->get("step_s")) g.step_s = r.requirePositive(*t, "step_s", "[staggered]");
+        checkStep(*t, "step_s", "[staggered]", g.step_s);
+        if (t->get("tolerance")) {
+            g.tolerance = r.requirePositive(*t, "tolerance", "[staggered]");
+            if (g.tolerance >= 1) r.fail(t->get("tolerance"), "[staggered] tolerance must be below 1 (a relative change)");
+        }
+        const int64_t it = r.get<int64_t>(*t, "max_iterations", g.max_iterations, "[staggered]");
+        if (it < 1 || it > 10000) r.fail(t->get("max_iterations"), "[staggered] max_iterations: expected 1 to 10000");
+        g.max_iterations = static_cast<int>(it);
+    } else if (root.get("staggered")) {
+        r.fail(root.get("staggered"), "staggered: expected a table [staggered]");
+    }
+    if (const toml::table* t = root["moving_load"].as_table()) {
+        r.checkKeys(*t, {"step_s"}, "[moving_load]");
+        s.run.moving_load.step_s = r.requirePositive(*t, "step_s", "[moving_load]");
+        checkStep(*t, "step_s", "[moving_load]", s.run.moving_load.step_s);
+    } else if (root.get("moving_load")) {
+        r.fail(root.get("moving_load"), "moving_load: expected a table [moving_load]");
+    }
+    // Fixed steps must land on the output samples.
+    auto checkDivides = [&](const char* table, double step) {
+        if (step <= 0) return;
+        try {
+            calcStepsPerSample(step, s.run.output_rate_hz, step);
+        } catch (const std::invalid_argument& e) {
+            r.fail(root[table]["step_s"].node() ? root[table]["step_s"].node() : &root,
+                   std::string("[") + table + "] step_s: " + e.what());
+        }
+    };
+    checkDivides("staggered", s.run.staggered.step_s);
+    checkDivides("moving_load", s.run.moving_load.step_s);
 
     OutputSettings& o = s.output;
     if (const toml::table* t = root["output"].as_table()) {
-        r.checkKeys(*t, {"lowpass_hz", "points", "strains", "studs"}, "[output]");
+        r.checkKeys(*t, {"lowpass_hz", "points", "strains", "studs", "spectrum_point"}, "[output]");
         o.lowpass_hz = r.get<double>(*t, "lowpass_hz", o.lowpass_hz, "[output]");
         if (o.lowpass_hz <= 0) r.fail(t->get("lowpass_hz"), "[output] lowpass_hz must be > 0");
         o.points = getStrings(r, *t, "points", o.points, "[output]");
         o.strains = getStrings(r, *t, "strains", o.strains, "[output]");
         o.studs = getStrings(r, *t, "studs", o.studs, "[output]");
+        if (o.points.empty()) r.fail(t->get("points"), "[output] points: name at least one sensor");
+        o.spectrum_point = r.get<std::string>(*t, "spectrum_point", "", "[output]");
+        if (!o.spectrum_point.empty() &&
+            std::find(o.points.begin(), o.points.end(), o.spectrum_point) == o.points.end())
+            r.fail(t->get("spectrum_point"), "[output] spectrum_point: '" + o.spectrum_point +
+                                                 "' is not one of [output] points");
     } else if (root.get("output")) {
         r.fail(root.get("output"), "output: expected a table [output]");
     }

@@ -7,7 +7,7 @@
 
 #include "bridge/modal_bridge.h"
 #include "bridge/modal_solver.h"
-#include "solvers/monolithic_solver.h"
+#include "solvers/run_settings.h"
 
 #include <map>
 #include <string>
@@ -21,6 +21,10 @@ struct OutputSettings {
     std::vector<std::string> points = {"2B08Z", "2C06Z", "2C12Z"};
     std::vector<std::string> strains = {"2S16"};
     std::vector<std::string> studs = {"stud_2_quarter"};
+    // Where `compare` takes the spectral difference of the filtered
+    // accelerations (the study's Fig. 23: 2C12Z); one of `points`. Empty: the last.
+    std::string spectrum_point;
+    const std::string& findSpectrumPoint() const { return spectrum_point.empty() ? points.back() : spectrum_point; }
 };
 
 struct Scenario {

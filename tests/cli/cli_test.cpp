@@ -94,7 +94,7 @@ TEST(Cli, UsageErrorsExitTwoAndHelpZero) {
     EXPECT_EQ(run("").exit_code, 2);
     EXPECT_EQ(run("no-such-command").exit_code, 2);
     EXPECT_EQ(run("vehicle-modes").exit_code, 2);
-    for (const char* c : {"", "run ", "vehicle-modes ", "train-info ", "bridge-modes ", "oma ",
+    for (const char* c : {"", "run ", "compare ", "vehicle-modes ", "train-info ", "bridge-modes ", "oma ",
                           "ambient "})
         EXPECT_EQ(run(std::string(c) + "--help").exit_code, 0) << c;
 }
@@ -284,14 +284,28 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
         {"negative_speed", "speed_kmh = 100", "speed_kmh = -50", "speed_kmh must be positive"},
         {"too_many_modes", "modes = 10", "modes = 11", ":5: modes = 11, but the bridge"},
         {"bad_integrator", "\"rk-merson\"", "\"euler\"", ":14: [solver] integrator: expected"},
-        {"huge_step", "max_step_s = 1e-3", "max_step_s = 0.5", ":16: [solver]: a step above 0.1 s"},
+        {"huge_step", "max_step_s = 1e-3", "max_step_s = 0.5", ":16: [solver] max_step_s: a step above 0.1 s"},
         {"bad_accuracy", "accuracy = 1e-6", "accuracy = 2", ":15: [solver] accuracy must be below 1"},
         {"unknown_point", "[\"midspan\"]", "[\"quarter\"]", ":20: [output] points: the bridge"},
         {"lowpass_above_nyquist", "strains = []", "strains = []\nlowpass_hz = 600", "half of [solver] output_rate_hz"},
         {"unknown_solver_key", "[solver]", "[solver]\nintegrater = 1", "unknown key 'integrater' in [solver]"},
         {"damping_list_too_short", "", "damping_ratio = [0.02, 0.03]", ":1: damping_ratio: 2 ratios for modes = 10"},
         {"no_such_track", "track = 1", "track = 2", ":6: track = 2: the bridge"},
-        {"damping_above_one", "", "damping_ratio = 1.5", ":1: damping_ratio: every ratio must be >= 0 and below 1"}};
+        {"damping_above_one", "", "damping_ratio = 1.5", ":1: damping_ratio: every ratio must be >= 0 and below 1"},
+        {"unknown_solver", "[solver]", "[solver]\nname = \"newmark\"",
+         ":14: solver: expected \"monolithic\", \"staggered\" or \"moving-load\", not \"newmark\""},
+        {"staggered_step_not_dividing", "studs = []", "studs = []\n[staggered]\nstep_s = 3e-4",
+         ":24: [staggered] step_s: a step of 0.0003 s does not divide the output interval of 0.001 s"},
+        {"staggered_tolerance", "studs = []", "studs = []\n[staggered]\ntolerance = 1",
+         "[staggered] tolerance must be below 1"},
+        {"staggered_iterations", "studs = []", "studs = []\n[staggered]\nmax_iterations = 0",
+         "[staggered] max_iterations: expected 1 to 10000"},
+        {"staggered_unknown_key", "studs = []", "studs = []\n[staggered]\nbeta = 0.3",
+         "unknown key 'beta' in [staggered]"},
+        {"moving_load_step", "studs = []", "studs = []\n[moving_load]\nstep_s = 0.5",
+         "[moving_load] step_s: a step above 0.1 s"},
+        {"spectrum_point", "strains = []", "strains = []\nspectrum_point = \"quarter\"",
+         "[output] spectrum_point: 'quarter' is not one of [output] points"}};
     for (const Case& c : cases) {
         const std::string dir = ::testing::TempDir() + "/tb_bad_" + c.name;
         const Result r = run("run " + writeScenario(c.name, c.from, c.to) + " -o " + dir);
@@ -299,6 +313,80 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
         EXPECT_NE(r.out.find(c.expected), std::string::npos) << c.name << ": " << r.out;
         EXPECT_FALSE(std::ifstream(dir + "/summary.json").good()) << c.name;
     }
+    // compare reads the same scenario, and fails the same way before running anything.
+    const std::string dir = ::testing::TempDir() + "/tb_bad_compare";
+    const Result r = run("compare " + writeScenario("bad_compare", "speed_kmh = 100", "speed_kmh = 0") + " -o " + dir);
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    EXPECT_FALSE(std::ifstream(dir + "/compare.json").good());
+    EXPECT_EQ(run("run --solver newmark " + getTestData("coupling/quarter_car_scenario.toml")).exit_code, 2);
+}
+
+TEST(Cli, RunTakesEachSolver) {
+    for (const char* solver : {"staggered", "moving-load"}) {
+        const std::string dir = ::testing::TempDir() + "/tb_run_" + solver;
+        const Result r = run(std::string("run --solver ") + solver + " " +
+                             getTestData("coupling/quarter_car_scenario.toml") + " -o " + dir);
+        ASSERT_EQ(r.exit_code, 0) << r.out;
+        std::ifstream in(dir + "/summary.json");
+        const nlohmann::json j = nlohmann::json::parse(in);
+        EXPECT_EQ(j["solver"], solver);
+        // Static P L^3 / 48 EI = 2.21 mm, amplified a little at 100 km/h (as the monolithic run).
+        EXPECT_NEAR(j["points"]["midspan"]["max_abs_displacement_m"].get<double>(), 2.4e-3, 0.1e-3) << solver;
+        if (std::string(solver) == "staggered") {
+            EXPECT_EQ(j["iterations"]["unconverged_steps"], 0);
+            EXPECT_GE(j["iterations"]["mean_per_step"].get<double>(), 1);
+            EXPECT_EQ(j["vehicles"].size(), 1u);
+        } else {  // constant loads: no vehicles
+            EXPECT_TRUE(j["vehicles"].empty());
+            EXPECT_FALSE(std::ifstream(dir + "/vehicles.csv").good());
+        }
+    }
+    // The name in the scenario as a plain key, in place of the [solver] table.
+    const std::string path = writeScenario(
+        "named", "[solver]\nintegrator = \"rk-merson\"\naccuracy = 1e-6\nmax_step_s = 1e-3\noutput_rate_hz = 1000\n", "");
+    std::ifstream in(path);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::ofstream(path) << "solver = \"staggered\"\n" << text;
+    const std::string dir = ::testing::TempDir() + "/tb_run_named";
+    ASSERT_EQ(run("run " + path + " -o " + dir).exit_code, 0);
+    std::ifstream summary(dir + "/summary.json");
+    EXPECT_EQ(nlohmann::json::parse(summary)["solver"], "staggered");
+}
+
+TEST(Cli, CompareWritesTheThreeSolversAndTheirDifferences) {
+    const std::string dir = ::testing::TempDir() + "/tb_compare";
+    const Result r = run("compare " + getTestData("coupling/quarter_car_scenario.toml") + " -o " + dir);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    std::ifstream in(dir + "/compare.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    for (const char* solver : {"monolithic", "staggered", "moving-load"}) {
+        EXPECT_EQ(j["solvers"][solver]["solver"], solver);
+        EXPECT_GT(j["solvers"][solver]["wall_time_s"].get<double>(), 0) << solver;
+        EXPECT_TRUE(std::ifstream(dir + "/" + solver + "/summary.json").good()) << solver;
+    }
+    // Two formulations of the same physics on Yang & Yau's beam: within 1%;
+    // the moving load leaves out the vehicle's inertia, a few per cent.
+    const auto& d = j["differences"]["staggered_vs_monolithic"];
+    EXPECT_EQ(d["relative_to"], "monolithic");
+    EXPECT_LT(std::abs(d["points"]["midspan"]["max_abs_displacement_m"].get<double>()), 0.01);
+    EXPECT_LT(std::abs(d["vehicles"]["max_abs_carbody_vertical_acceleration_mps2"].get<double>()), 0.01);
+    EXPECT_LT(std::abs(j["differences"]["moving-load_vs_monolithic"]["points"]["midspan"]["max_abs_displacement_m"].get<double>()), 0.1);
+    EXPECT_TRUE(j["differences"]["moving-load_vs_monolithic"]["vehicles"].empty());
+    const auto& sd = j["spectral_difference"];
+    EXPECT_EQ(sd["point"], "midspan");
+    for (const char* pair : {"staggered_vs_monolithic", "moving-load_vs_monolithic", "moving-load_vs_staggered"}) {
+        EXPECT_GE(sd[pair]["peak_frequency_hz"].get<double>(), 0) << pair;
+        EXPECT_GE(sd[pair]["rms_ratio"].get<double>(), 0) << pair;
+    }
+    // The interaction shows where the moving load differs: more than between the two interaction solvers.
+    EXPECT_GT(sd["moving-load_vs_monolithic"]["rms_ratio"].get<double>(),
+              sd["staggered_vs_monolithic"]["rms_ratio"].get<double>());
+    std::ifstream csv(dir + "/spectrum_midspan.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header, "frequency_hz,monolithic_amplitude_mps2,staggered_amplitude_mps2,"
+                      "moving-load_amplitude_mps2,staggered_minus_monolithic_amplitude_mps2,"
+                      "moving-load_minus_monolithic_amplitude_mps2,moving-load_minus_staggered_amplitude_mps2");
 }
 
 TEST(Cli, FreeVibrationOfARunFeedsOma) {

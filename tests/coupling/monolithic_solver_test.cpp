@@ -2,6 +2,7 @@
 // code: a sprung mass crossing a simply supported beam (Yang & Yau 1997)
 // integrated here by fixed-step RK4 on the modal equations, the closed-form
 // moving force (Fryba), step refinement and energy conservation.
+#include "beam_references.h"
 #include "bridge/analytic_bridge.h"
 #include "coupling/train_on_bridge.h"
 #include "solvers/monolithic_solver.h"
@@ -15,82 +16,6 @@
 namespace tb {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kL = 25, kEI = 8.323e9, kMu = 2303;  // yang_yau_beam.toml
-constexpr double kMv = 5750, kKv = 1595e3, kMw = 5;   // quarter_car.urdf
-constexpr int kModes = 10;
-constexpr double kSpeed = 100 / 3.6;
-
-double phi(int n, double x) {
-    return x <= 0 || x >= kL ? 0 : std::sqrt(2 / (kMu * kL)) * std::sin(n * M_PI * x / kL);
-}
-double omega(int n) { return std::pow(n * M_PI / kL, 2) * std::sqrt(kEI / kMu); }
-
-struct Peaks {
-    double midspan_m = 0, body_mps2 = 0;
-};
-
-// The sprung mass with a massless wheel that stays on the beam (the study's
-// perfect contact), or with the 5 kg wheelset on a contact spring of total
-// stiffness kc. State: q (modes), qdot, y, ydot, [zw, zwdot].
-Peaks integrateReference(double kc, double dt = 2e-5) {
-    const bool spring = kc > 0;
-    const int n = kModes, size = 2 * n + (spring ? 4 : 2);
-    auto rhs = [&](double t, const std::vector<double>& s) {
-        std::vector<double> d(size, 0);
-        const double x = kSpeed * t;
-        double w = 0;
-        for (int i = 0; i < n; ++i) w += phi(i + 1, x) * s[i];
-        const double y = s[2 * n];
-        double force;  // pressing wheel and rail together
-        if (spring) {
-            const double zw = s[2 * n + 2];
-            force = (kMv + kMw) * kG + kc * (w - zw);
-            d[2 * n + 2] = s[2 * n + 3];
-            d[2 * n + 3] = (kc * (w - zw) - kKv * (zw - y)) / kMw;
-            d[2 * n + 1] = -kKv * (y - zw) / kMv;
-        } else {
-            force = kMv * kG + kKv * (w - y);
-            d[2 * n + 1] = kKv * (w - y) / kMv;
-        }
-        d[2 * n] = s[2 * n + 1];
-        for (int i = 0; i < n; ++i) {
-            d[i] = s[n + i];
-            d[n + i] = -omega(i + 1) * omega(i + 1) * s[i] - phi(i + 1, x) * force;
-        }
-        return d;
-    };
-    std::vector<double> s(size, 0);
-    Peaks p;
-    const int steps = static_cast<int>(std::round(kL / kSpeed / dt));
-    for (int k = 0; k < steps; ++k) {
-        const double t = k * dt;
-        auto add = [&](const std::vector<double>& a, const std::vector<double>& b, double h) {
-            std::vector<double> r(size);
-            for (int i = 0; i < size; ++i) r[i] = a[i] + h * b[i];
-            return r;
-        };
-        const auto k1 = rhs(t, s), k2 = rhs(t + dt / 2, add(s, k1, dt / 2)),
-                   k3 = rhs(t + dt / 2, add(s, k2, dt / 2)), k4 = rhs(t + dt, add(s, k3, dt));
-        for (int i = 0; i < size; ++i) s[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-        double w = 0;
-        for (int i = 0; i < n; ++i) w += phi(i + 1, kL / 2) * s[i];
-        p.midspan_m = std::max(p.midspan_m, std::abs(w));
-        p.body_mps2 = std::max(p.body_mps2, std::abs(rhs(t + dt, s)[2 * n + 1]));
-    }
-    return p;
-}
-
-ModalBridge makeBeam(double damping = 0) {
-    SimplySupportedSpans s;
-    s.length_m = kL;
-    s.EI_Nm2 = kEI;
-    s.mass_per_length_kg_m = kMu;
-    s.damping_ratio = damping;
-    s.modes_per_span = kModes;
-    return makeSimplySupportedBridge(s);
-}
-
 RunSettings makeSettings() {
     RunSettings r;
     r.placement.speed_m_s = kSpeed;
@@ -100,15 +25,6 @@ RunSettings makeSettings() {
     r.integrator.accuracy = 1e-7;
     r.integrator.max_step_s = 1e-3;
     return r;
-}
-
-Peaks calcPeaks(const Results& r, const ModalBridge& b) {
-    const Eigen::VectorXd w = r.q * b.findOutput("midspan").row.transpose();
-    return {w.cwiseAbs().maxCoeff(), r.carbody_vertical_mps2.cwiseAbs().maxCoeff()};
-}
-
-Train readTestTrain(const char* name) {
-    return readTrain(std::string(TRAINBRIDGE_SOURCE_DIR) + "/tests/testdata/coupling/" + name);
 }
 
 TEST(MonolithicSolver, SprungMassOnBeamMatchesPerfectContactReference) {
@@ -145,8 +61,7 @@ TEST(MonolithicSolver, SoftContactSpringMatchesReferenceWithTheSameSpring) {
 }
 
 TEST(MonolithicSolver, VehicleOnSoftSuspensionIsAMovingForce) {
-    // Fryba's undamped moving force P: w(x, t) = sum 2P/(mu L) / (omega_n^2 - Omega_n^2)
-    // [sin(Omega_n t) - Omega_n/omega_n sin(omega_n t)] sin(n pi x/L), Omega_n = n pi v/L.
+    // Fryba's undamped moving force (beam_references.h).
     const ModalBridge beam = makeBeam();
     const Results r = runMonolithic(readTestTrain("soft_car_train.toml"), beam, makeSettings());
     const Eigen::VectorXd w = r.q * beam.findOutput("midspan").row.transpose();
@@ -154,12 +69,7 @@ TEST(MonolithicSolver, VehicleOnSoftSuspensionIsAMovingForce) {
     double peak_ours = 0, peak_ref = 0, worst = 0;
     for (int k = 0; k < r.time_s.size(); ++k) {
         const double t = r.time_s[k];
-        double ref = 0;
-        for (int n = 1; n <= 200; ++n) {
-            const double Om = n * M_PI * kSpeed / kL, om = std::pow(n * M_PI / kL, 2) * std::sqrt(kEI / kMu);
-            ref -= 2 * P / (kMu * kL) / (om * om - Om * Om) *
-                   (std::sin(Om * t) - Om / om * std::sin(om * t)) * std::sin(n * M_PI / 2);
-        }
+        const double ref = calcFrybaMidspan(P, kSpeed, t);
         peak_ours = std::max(peak_ours, std::abs(w[k]));
         peak_ref = std::max(peak_ref, std::abs(ref));
         worst = std::max(worst, std::abs(w[k] - ref));

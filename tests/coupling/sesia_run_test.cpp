@@ -1,9 +1,14 @@
 // The default job end to end (ETR500Y at 288 km/h over the Sesia viaduct,
 // 300 modes) against a reference computed here from the same modal bridge
-// without any dynamics: the quasi-static deflection under the axle loads.
+// without any dynamics (the quasi-static deflection under the axle loads),
+// and the three solvers against each other on it (the study's Sections 4.3
+// and 5: interaction effects are small on this stiff bridge).
 #include "bridge/bridge_loader.h"
+#include "output/run_outputs.h"
 #include "solvers/monolithic_solver.h"
+#include "solvers/moving_load_solver.h"
 #include "solvers/scenario.h"
+#include "solvers/staggered_solver.h"
 #include "vehicle/consist.h"
 #include "vehicle/linear_model.h"
 #include "vehicle/static_equilibrium.h"
@@ -12,15 +17,77 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace tb {
 namespace {
 
-TEST(SesiaDefaultJob, PeakDeflectionIsTheQuasiStaticOneAmplifiedALittle) {
-    const Scenario s = readDefaultScenario();
-    const ModalBridge b = loadModalBridge(s.bridge_file, s.modes, ::testing::TempDir() + "/tb_sesia_cache");
-    const Train train = readTrain(s.train_file);
-    const Results r = runMonolithic(train, b, s.run);
+class SesiaDefaultJob : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        scenario_ = new Scenario(readDefaultScenario());
+        bridge_ = new ModalBridge(loadModalBridge(scenario_->bridge_file, scenario_->modes,
+                                                  ::testing::TempDir() + "/tb_sesia_cache"));
+        train_ = new Train(readTrain(scenario_->train_file));
+        monolithic_ = new Results(runMonolithic(*train_, *bridge_, scenario_->run));
+        staggered_ = new Results(runStaggered(*train_, *bridge_, scenario_->run));
+        moving_load_ = new Results(runMovingLoad(*train_, *bridge_, scenario_->run));
+    }
+    static void TearDownTestSuite() {
+        delete moving_load_;
+        delete staggered_;
+        delete monolithic_;
+        delete train_;
+        delete bridge_;
+        delete scenario_;
+    }
+    static Scenario* scenario_;
+    static ModalBridge* bridge_;
+    static Train* train_;
+    static Results *monolithic_, *staggered_, *moving_load_;
+};
+Scenario* SesiaDefaultJob::scenario_ = nullptr;
+ModalBridge* SesiaDefaultJob::bridge_ = nullptr;
+Train* SesiaDefaultJob::train_ = nullptr;
+Results* SesiaDefaultJob::monolithic_ = nullptr;
+Results* SesiaDefaultJob::staggered_ = nullptr;
+Results* SesiaDefaultJob::moving_load_ = nullptr;
+
+// Peak values of every bridge output named in the scenario, and of the car bodies.
+struct Peaks {
+    std::map<std::string, double> values;
+};
+Peaks calcPeaks(const Results& r, const ModalBridge& b, const Scenario& s) {
+    const BridgeHistories h = calcBridgeHistories(r, b, s);
+    Peaks p;
+    for (const BridgeHistories::Point& q : h.points) {
+        p.values[q.name + " displacement"] = q.displacement.cwiseAbs().maxCoeff();
+        p.values[q.name + " filtered acceleration"] = q.filtered.cwiseAbs().maxCoeff();
+    }
+    for (const Series& e : h.strains) p.values[e.column + " strain"] = e.values.cwiseAbs().maxCoeff();
+    for (const Series& f : h.studs) p.values[f.column + " force"] = f.values.cwiseAbs().maxCoeff();
+    if (r.carbody_vertical_mps2.cols() > 0)
+        p.values["car body vertical"] = r.carbody_vertical_mps2.cwiseAbs().maxCoeff();
+    return p;
+}
+
+// Every peak of `b` within `tolerance` of `a`'s, those whose name contains `only` if given.
+void expectClose(const Peaks& a, const Peaks& b, double tolerance, const std::string& what,
+                 const std::string& only = "") {
+    for (const auto& [name, value] : a.values) {
+        if (!only.empty() && name.find(only) == std::string::npos) continue;
+        if (!b.values.count(name)) continue;
+        const double change = b.values.at(name) / value - 1;
+        ::testing::Test::RecordProperty(what + " " + name, std::to_string(change));
+        EXPECT_LT(std::abs(change), tolerance) << what << ": " << name << " " << b.values.at(name) << " vs " << value;
+    }
+}
+
+TEST_F(SesiaDefaultJob, PeakDeflectionIsTheQuasiStaticOneAmplifiedALittle) {
+    const Scenario& s = *scenario_;
+    const ModalBridge& b = *bridge_;
+    const Train& train = *train_;
+    const Results& r = *monolithic_;
     const Eigen::RowVectorXd row = b.findOutput("2B08Z").row;
     const double dynamic = (r.q * row.transpose()).cwiseAbs().maxCoeff();
 
@@ -61,6 +128,66 @@ TEST(SesiaDefaultJob, PeakDeflectionIsTheQuasiStaticOneAmplifiedALittle) {
     // The car bodies barely feel it (Fig. 18) and no wheel lifts.
     EXPECT_LT(r.carbody_vertical_mps2.cwiseAbs().maxCoeff(), 0.1);
     EXPECT_EQ(r.lost_contact_samples, 0);
+}
+
+TEST_F(SesiaDefaultJob, StaggeredAgreesWithMonolithic) {
+    // The acceptance: 1% on the displacement at 2B08Z, 3% on the filtered
+    // accelerations at 2C06Z and 2C12Z and on the car bodies.
+    const Peaks a = calcPeaks(*monolithic_, *bridge_, *scenario_), b = calcPeaks(*staggered_, *bridge_, *scenario_);
+    expectClose(a, b, 0.01, "staggered vs monolithic", "2B08Z displacement");
+    expectClose(a, b, 0.03, "staggered vs monolithic", "2C06Z filtered");
+    expectClose(a, b, 0.03, "staggered vs monolithic", "2C12Z filtered");
+    expectClose(a, b, 0.03, "staggered vs monolithic", "car body");
+    EXPECT_EQ(staggered_->unconverged_steps, 0);
+    EXPECT_EQ(staggered_->lost_contact_samples, 0);
+}
+
+TEST_F(SesiaDefaultJob, MovingLoadAgreesWithBothOnTheBridge) {
+    const Peaks m = calcPeaks(*monolithic_, *bridge_, *scenario_), s = calcPeaks(*staggered_, *bridge_, *scenario_);
+    const Peaks l = calcPeaks(*moving_load_, *bridge_, *scenario_);
+    EXPECT_EQ(l.values.count("car body vertical"), 0u);  // no vehicles, no car bodies
+    expectClose(m, l, 0.05, "moving load vs monolithic");
+    expectClose(s, l, 0.05, "moving load vs staggered");
+}
+
+TEST_F(SesiaDefaultJob, StaggeredHalfStepAndTightToleranceChangePeaksLittle) {
+    RunSettings half = scenario_->run, tight = scenario_->run;
+    half.staggered.step_s = 5e-4;
+    tight.staggered.tolerance = 1e-6;
+    const Peaks a = calcPeaks(*staggered_, *bridge_, *scenario_);
+    const Results h = runStaggered(*train_, *bridge_, half), t = runStaggered(*train_, *bridge_, tight);
+    expectClose(a, calcPeaks(h, *bridge_, *scenario_), 0.005, "half step");
+    // The default tolerance (1e-3 on the accelerations) is met: tightening it
+    // a thousandfold moves no peak by more than 0.1%.
+    expectClose(a, calcPeaks(t, *bridge_, *scenario_), 1e-3, "tolerance 1e-6");
+    EXPECT_GT(t.iterations, staggered_->iterations);
+    EXPECT_EQ(t.unconverged_steps, 0);
+}
+
+// The largest relative difference between the peaks of b and a.
+double calcWorstChange(const Peaks& a, const Peaks& b) {
+    double worst = 0;
+    for (const auto& [name, value] : a.values) worst = std::max(worst, std::abs(b.values.at(name) / value - 1));
+    return worst;
+}
+
+TEST_F(SesiaDefaultJob, MovingLoadStepErrorIsSmallAndFallsAsTheSquareOfTheStep) {
+    // The loads are linear in time between rail nodes (1 m apart, 12.5 ms at
+    // 80 m/s); the kink at a node that falls inside a step is the only error.
+    // Against loads sampled every 0.25 ms: the default 2 ms within 1%, 1 ms
+    // within a third of that (second order).
+    auto runAt = [&](double fraction) {
+        RunSettings s = scenario_->run;
+        s.moving_load.step_s = fraction / scenario_->run.output_rate_hz;
+        return calcPeaks(runMovingLoad(*train_, *bridge_, s), *bridge_, *scenario_);
+    };
+    const Peaks converged = runAt(0.125), half = runAt(0.5);
+    const Peaks defaults = calcPeaks(*moving_load_, *bridge_, *scenario_);
+    const double error = calcWorstChange(converged, defaults), error_half = calcWorstChange(converged, half);
+    RecordProperty("worst_peak_error_default_step", std::to_string(error));
+    RecordProperty("worst_peak_error_half_step", std::to_string(error_half));
+    EXPECT_LT(error, 0.01);
+    EXPECT_LT(error_half, error / 3);
 }
 
 }  // namespace

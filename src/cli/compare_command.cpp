@@ -1,0 +1,44 @@
+#include "cli/commands.h"
+
+#include "output/compare_outputs.h"
+#include "solvers/run_solver.h"
+#include "solvers/scenario.h"
+#include "vehicle/consist.h"
+
+#include <iostream>
+
+namespace tb::cli {
+namespace {
+
+struct Options {
+    std::string scenario, output_dir = "out/compare";
+};
+
+void compare(const Options& o) {
+    const Scenario s = o.scenario.empty() ? readDefaultScenario() : readScenario(o.scenario);
+    const Train train = readTrain(s.train_file);
+    std::cerr << "trainbridge compare: " << s.file << "\n  " << train.name << " at " << s.speed_kmh
+              << " km/h over " << s.bridge_file << "\n";
+    const ModalBridge bridge = loadScenarioBridge(s);
+    std::vector<Results> runs;
+    for (const std::string& solver : getSolverNames()) {
+        std::cerr << "  " << solver << "\n";
+        runs.push_back(runScenarioSolver(s, solver, train, bridge, "compare"));
+        std::cerr << "\r  " << solver << ": " << runs.back().wall_time_s << " s of wall time\n";
+    }
+    writeCompareOutputs(runs, bridge, s, o.output_dir);
+    std::cerr << "  results in " << o.output_dir << "/compare.json\n";
+}
+
+}  // namespace
+
+void addCompareCommand(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand(
+        "compare", "Run the monolithic, staggered and moving-load solvers on one scenario and compare them");
+    auto o = std::make_shared<Options>();
+    cmd->add_option("scenario", o->scenario, "Scenario file (TOML); without one, the embedded default");
+    cmd->add_option("-o,--output", o->output_dir, "Output directory (default out/compare)");
+    cmd->callback([o] { compare(*o); });
+}
+
+}  // namespace tb::cli

@@ -1,0 +1,47 @@
+#include "coupling/rail_shapes.h"
+
+namespace tb {
+
+RailShapes::RailShapes(const ModalBridge& bridge) {
+    for (const RailLine& line : bridge.rail_lines) {
+        lines_.push_back(&line);
+        vertical_.push_back(line.vertical_m.transpose());
+        lateral_.push_back(line.lateral_m.transpose());
+    }
+}
+
+RailShapes::Point RailShapes::findPoint(int line, double x_m) const {
+    Point p;
+    p.line = line;
+    p.segment = findRailSegment(*lines_[line], x_m);
+    if (p.segment.alpha1 + p.segment.alpha2 > 0) {
+        const std::vector<double>& x = lines_[line]->x_m;
+        p.inverse_length_1_m = 1 / (x[p.segment.node + 1] - x[p.segment.node]);
+    }
+    return p;
+}
+
+double RailShapes::interpolate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const {
+    const int k = p.segment.node;
+    double w = 0;
+    if (p.segment.alpha1 != 0) w += p.segment.alpha1 * S.col(k).dot(q);
+    if (p.segment.alpha2 != 0) w += p.segment.alpha2 * S.col(k + 1).dot(q);
+    return w;
+}
+
+double RailShapes::differentiate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const {
+    if (p.inverse_length_1_m == 0) return 0;
+    const int k = p.segment.node;
+    return p.inverse_length_1_m * (S.col(k + 1).dot(q) - S.col(k).dot(q));
+}
+
+void RailShapes::addLoad(const Point& p, double fy_N, double fz_N, Eigen::VectorXd& modal_force) const {
+    const int k = p.segment.node;
+    for (const auto& [node, alpha] : {std::pair{k, p.segment.alpha1}, std::pair{k + 1, p.segment.alpha2}}) {
+        if (alpha == 0) continue;
+        if (fz_N != 0) modal_force.noalias() += (alpha * fz_N) * vertical_[p.line].col(node);
+        if (fy_N != 0) modal_force.noalias() += (alpha * fy_N) * lateral_[p.line].col(node);
+    }
+}
+
+}  // namespace tb

@@ -1,0 +1,48 @@
+// The bridge as the wheels see it: each rail line's mode shapes stored node
+// by node (one node's values over the modes contiguous), so that the rail
+// motion under a wheel, its slope, and the modal load of a wheel force each
+// cost two columns. Between nodes the shapes are interpolated linearly, the
+// study's eq. (12); off the line they are zero (rigid approach track).
+#pragma once
+
+#include "bridge/modal_bridge.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace tb {
+
+class RailShapes {
+public:
+    explicit RailShapes(const ModalBridge& bridge);
+
+    // Where a wheel is on a rail line: its segment and 1 / (segment length),
+    // 0 off the line.
+    struct Point {
+        int line = 0;
+        RailSegment segment;
+        double inverse_length_1_m = 0;
+    };
+    Point findPoint(int line, double x_m) const;
+
+    // Rail displacement at the point for modal coordinates q, and its slope
+    // d/dx (what a moving wheel adds to the rail velocity: v dw/dx).
+    double calcVertical(const Point& p, const Eigen::VectorXd& q) const { return interpolate(vertical_[p.line], p, q); }
+    double calcLateral(const Point& p, const Eigen::VectorXd& q) const { return interpolate(lateral_[p.line], p, q); }
+    double calcVerticalSlope(const Point& p, const Eigen::VectorXd& q) const { return differentiate(vertical_[p.line], p, q); }
+    double calcLateralSlope(const Point& p, const Eigen::VectorXd& q) const { return differentiate(lateral_[p.line], p, q); }
+
+    // modal_force += Phi^T f for a force (fy, fz) on the rail at the point
+    // (y left, z up), spread over the segment's two nodes by eq. (12).
+    void addLoad(const Point& p, double fy_N, double fz_N, Eigen::VectorXd& modal_force) const;
+
+private:
+    double interpolate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const;
+    double differentiate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const;
+
+    std::vector<const RailLine*> lines_;
+    std::vector<Eigen::MatrixXd> vertical_, lateral_;  // per line: modes x nodes
+};
+
+}  // namespace tb

@@ -1,0 +1,18 @@
+// The amplitude spectrum of a sampled record by the discrete Fourier
+// transform (Eigen's FFT): a sine of amplitude A at a bin frequency shows as
+// A at that frequency. What the study's frequency-content plots show
+// (Figs. 16b, 17b, 22b, 23).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace tb {
+
+struct AmplitudeSpectrum {
+    Eigen::VectorXd frequency_hz;  // 0, df, 2 df, ... up to Nyquist; df = rate / N
+    Eigen::VectorXd amplitude;     // in the record's unit
+};
+
+AmplitudeSpectrum calcAmplitudeSpectrum(const Eigen::VectorXd& record, double sample_rate_hz);
+
+}  // namespace tb

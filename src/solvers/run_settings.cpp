@@ -1,0 +1,31 @@
+#include "solvers/run_settings.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace tb {
+
+double calcEndTime(const RunSettings& s, double last_axle_offset_m, double bridge_length_m) {
+    const double travel = bridge_length_m - s.placement.front_x0_m + last_axle_offset_m;
+    return travel / s.placement.speed_m_s + s.free_vibration_s;
+}
+
+int calcSampleCount(const RunSettings& s, double t_end) {
+    return static_cast<int>(std::floor(t_end * s.output_rate_hz)) + 1;
+}
+
+int calcStepsPerSample(double step_s, double output_rate_hz, double longest_default_s) {
+    const double interval = 1 / output_rate_hz;
+    if (step_s <= 0) return static_cast<int>(std::ceil(interval / longest_default_s * (1 - 1e-9)));
+    const double ratio = interval / step_s;
+    const long n = std::lround(ratio);
+    if (n < 1 || std::abs(n * step_s - interval) > 1e-9 * interval) {
+        std::ostringstream m;
+        m << "a step of " << step_s << " s does not divide the output interval of " << interval
+          << " s (1 / output_rate_hz)";
+        throw std::invalid_argument(m.str());
+    }
+    return static_cast<int>(n);
+}
+
+}  // namespace tb

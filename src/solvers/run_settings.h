@@ -1,0 +1,64 @@
+// How a run is made, for every solver: where the train starts and how fast
+// it goes, the contact, each solver's own settings, how long the free
+// vibration is recorded and how often the outputs are sampled.
+#pragma once
+
+#include "coupling/train_on_bridge.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace tb {
+
+// The monolithic solver's Simbody integrator.
+struct IntegratorSettings {
+    std::string method = "rk-merson";  // "rk-merson", "rk3", "rk-feldberg", "verlet"
+    double accuracy = 1e-4;
+    double max_step_s = 2e-3;
+    double fixed_step_s = 0;           // > 0: no error control, this step
+};
+
+// The study's staggered scheme (Section 4.3): Newmark-beta (beta = 1/4,
+// gamma = 1/2) on each subsystem, alternated within a step until the
+// accelerations change by less than `tolerance` (relative).
+struct StaggeredSettings {
+    double step_s = 0;  // 0: the longest step up to 1 ms that divides the output interval
+    double tolerance = 1e-3;
+    int max_iterations = 50;
+};
+
+// The moving-load model's step: the axle loads are sampled at this step and
+// the modal equations integrated exactly for loads linear between samples.
+// 0: the output interval.
+struct MovingLoadSettings {
+    double step_s = 0;
+};
+
+struct RunSettings {
+    TrainPlacement placement;
+    ContactSettings contact;            // monolithic only: the staggered scheme keeps the wheels on the rail
+    IntegratorSettings integrator;
+    StaggeredSettings staggered;
+    MovingLoadSettings moving_load;
+    double free_vibration_s = 2.0;     // after the last axle leaves the bridge
+    double output_rate_hz = 500;
+};
+
+// A run that blew up: when, and which state first went bad.
+class SimulationDiverged : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// The time the run ends: the last axle off the bridge plus the free vibration.
+double calcEndTime(const RunSettings& s, double last_axle_offset_m, double bridge_length_m);
+
+// The number of output samples, from t = 0 to the end time.
+int calcSampleCount(const RunSettings& s, double t_end);
+
+// Fixed steps per output interval; std::invalid_argument unless the step
+// divides the interval (to 1e-9 of it). step_s = 0: as few as keep the step
+// at or below longest_default_s.
+int calcStepsPerSample(double step_s, double output_rate_hz, double longest_default_s);
+
+}  // namespace tb

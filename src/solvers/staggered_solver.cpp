@@ -1,0 +1,212 @@
+#include "solvers/staggered_solver.h"
+
+#include "coupling/rail_shapes.h"
+#include "coupling/train_wheels.h"
+#include "solvers/newmark.h"
+#include "solvers/rail_following_vehicle.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace tb {
+namespace {
+
+// Newmark's period error at 30 Hz (the filtered band) is (omega dt)^2 / 12 = 0.3% at 1 ms.
+constexpr double kDefaultStep_s = 1e-3;
+
+// The bridge subsystem: uncoupled modal equations, q'' + 2 zeta omega q' + omega^2 q = p.
+class NewmarkModes {
+public:
+    NewmarkModes(const ModalBridge& b, const Newmark& scheme) : scheme_(scheme) {
+        const Eigen::ArrayXd omega = 2 * M_PI * b.frequency_hz.array();
+        stiffness_ = omega.square();
+        damping_ = 2 * b.damping_ratio.array() * omega;
+        effective_mass_ = 1 + scheme.getVelocityGain() * damping_ + scheme.getDisplacementGain() * stiffness_;
+        q_ = qdot_ = qddot_ = Eigen::VectorXd::Zero(b.getModeCount());
+    }
+    void beginStep() {
+        predicted_q_ = scheme_.predictDisplacement(q_, qdot_, qddot_);
+        predicted_qdot_ = scheme_.predictVelocity(qdot_, qddot_);
+    }
+    Eigen::VectorXd solve(const Eigen::VectorXd& modal_force) const {
+        return (modal_force.array() - damping_ * predicted_qdot_.array() - stiffness_ * predicted_q_.array()) /
+               effective_mass_;
+    }
+    void acceptStep(const Eigen::VectorXd& qddot) {
+        q_ = predicted_q_ + scheme_.getDisplacementGain() * qddot;
+        qdot_ = predicted_qdot_ + scheme_.getVelocityGain() * qddot;
+        qddot_ = qddot;
+    }
+    const Eigen::VectorXd& getPredictedQ() const { return predicted_q_; }
+    const Eigen::VectorXd& getPredictedQdot() const { return predicted_qdot_; }
+    const Eigen::VectorXd& getQ() const { return q_; }
+    const Eigen::VectorXd& getQddot() const { return qddot_; }
+
+private:
+    Newmark scheme_;
+    Eigen::ArrayXd stiffness_, damping_, effective_mass_;
+    Eigen::VectorXd q_, qdot_, qddot_, predicted_q_, predicted_qdot_;
+};
+
+// The rail's motion under a moving wheel, w(x_w(t), t) with x_w = x0 + v t:
+// w = phi q, w' = phi q' + v phi_x q, w'' = phi q'' + 2 v phi_x q' (the shapes
+// are linear between rail nodes, phi_xx = 0). Within a step it is linear in
+// the new modal acceleration; the parts fixed by the prediction are kept.
+struct WheelRailMotion {
+    RailShapes::Point point;
+    double z_u, z_v, z_a, y_u, y_v, y_a;  // from the predicted modal state
+};
+
+}  // namespace
+
+Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSettings& settings,
+                     const std::function<void(double, double)>& progress) {
+    const auto start = std::chrono::steady_clock::now();
+    const StaggeredSettings& st = settings.staggered;
+    const int substeps = calcStepsPerSample(st.step_s, settings.output_rate_hz, kDefaultStep_s);
+    const Newmark scheme{1 / settings.output_rate_hz / substeps};
+    const TrainLayout layout = layTrain(train, bridge, settings.placement.track);
+    const RailShapes rail(bridge);
+    const double speed = settings.placement.speed_m_s, x0 = settings.placement.front_x0_m;
+    const double t_end = calcEndTime(settings, layout.last_axle_m, bridge.length_m);
+    const int samples = calcSampleCount(settings, t_end);
+    const int n = bridge.getModeCount(), vehicle_count = train.vehicles.size();
+    const int wheel_count = layout.wheels.size();
+
+    std::vector<RailFollowingVehicle> vehicles;
+    std::vector<int> first_wheel;  // of each vehicle, in layout.wheels
+    for (int v = 0, w = 0; v < vehicle_count; ++v) {
+        std::vector<int> wheelsets;
+        std::vector<double> y;
+        first_wheel.push_back(w);
+        for (; w < wheel_count && layout.wheels[w].vehicle == v; ++w) {
+            wheelsets.push_back(layout.wheels[w].wheelset);
+            y.push_back(layout.wheels[w].y_m);
+        }
+        const int type = train.vehicles[v].type;
+        vehicles.emplace_back(train.types[type].spec, layout.models[type], wheelsets, y, scheme);
+    }
+    NewmarkModes modes(bridge, scheme);
+
+    Results r;
+    r.solver = "staggered";
+    r.speed_m_s = speed;
+    r.time_s.resize(samples);
+    r.q.resize(samples, n);
+    r.qddot.resize(samples, n);
+    r.carbody_vertical_mps2.resize(samples, vehicle_count);
+    r.carbody_lateral_mps2.resize(samples, vehicle_count);
+    r.wheel_normal_N.resize(samples, wheel_count);
+    r.wheel_lateral_N.resize(samples, wheel_count);
+    for (const TrainWheel& w : layout.wheels) {
+        r.wheel_vehicle.push_back(w.vehicle);
+        r.wheel_names.push_back(w.name);
+        r.wheel_static_N.push_back(w.static_load_N);
+    }
+    for (const TrainVehicle& v : train.vehicles) r.vehicle_type.push_back(train.types[v.type].name);
+
+    std::vector<WheelRailMotion> motion(wheel_count);
+    std::vector<Eigen::VectorXd> rail_u(vehicle_count), rail_v(vehicle_count), rail_a(vehicle_count),
+        forces(vehicle_count);
+    for (int v = 0; v < vehicle_count; ++v) {
+        const int k = 2 * vehicles[v].getWheelCount();
+        rail_u[v] = rail_v[v] = rail_a[v] = forces[v] = Eigen::VectorXd::Zero(k);
+    }
+    const double du = scheme.getDisplacementGain(), dv = scheme.getVelocityGain();
+    Eigen::VectorXd modal_force(n), qddot = Eigen::VectorXd::Zero(n);
+    auto last_report = start;
+    double t = 0;
+    for (int k = 0; k < samples; ++k) {
+        for (int sub = 0; k > 0 && sub < substeps; ++sub) {
+            t = ((k - 1) * substeps + sub + 1) * scheme.dt_s;
+            modes.beginStep();
+            for (RailFollowingVehicle& veh : vehicles) veh.beginStep();
+            const Eigen::VectorXd& qp = modes.getPredictedQ();
+            const Eigen::VectorXd& qdp = modes.getPredictedQdot();
+            for (int w = 0; w < wheel_count; ++w) {
+                WheelRailMotion& m = motion[w];
+                m.point = rail.findPoint(layout.wheels[w].rail_line, x0 + speed * t + layout.wheels[w].x_ref_m);
+                const double zs = rail.calcVerticalSlope(m.point, qp), ys = rail.calcLateralSlope(m.point, qp);
+                const double zsv = rail.calcVerticalSlope(m.point, qdp), ysv = rail.calcLateralSlope(m.point, qdp);
+                m.z_u = rail.calcVertical(m.point, qp);
+                m.z_v = rail.calcVertical(m.point, qdp) + speed * zs;
+                m.z_a = 2 * speed * zsv;
+                m.y_u = rail.calcLateral(m.point, qp);
+                m.y_v = rail.calcLateral(m.point, qdp) + speed * ys;
+                m.y_a = 2 * speed * ysv;
+            }
+            qddot = modes.getQddot();  // first guess: the last step's
+            int iteration = 0;
+            bool converged = false;
+            while (!converged && iteration < st.max_iterations) {
+                ++iteration;
+                // Vehicles on the rail as the bridge's current iterate moves it.
+                double vehicle_change = 0;
+                for (int v = 0; v < vehicle_count; ++v) {
+                    for (int j = 0; j < vehicles[v].getWheelCount(); ++j) {
+                        const WheelRailMotion& m = motion[first_wheel[v] + j];
+                        const double za = rail.calcVertical(m.point, qddot), ya = rail.calcLateral(m.point, qddot);
+                        const double zsa = rail.calcVerticalSlope(m.point, qddot);
+                        const double ysa = rail.calcLateralSlope(m.point, qddot);
+                        rail_u[v].segment<2>(2 * j) << m.z_u + du * za, m.y_u + du * ya;
+                        rail_v[v].segment<2>(2 * j) << m.z_v + dv * za + speed * du * zsa,
+                            m.y_v + dv * ya + speed * du * ysa;
+                        rail_a[v].segment<2>(2 * j) << m.z_a + za + 2 * speed * dv * zsa,
+                            m.y_a + ya + 2 * speed * dv * ysa;
+                    }
+                    vehicle_change = std::max(vehicle_change, vehicles[v].solve(rail_u[v], rail_v[v], rail_a[v], forces[v]));
+                }
+                // The bridge under the wheels' forces: static load plus the rails' reaction, reversed.
+                modal_force.setZero();
+                for (int v = 0; v < vehicle_count; ++v)
+                    for (int j = 0; j < vehicles[v].getWheelCount(); ++j) {
+                        const int w = first_wheel[v] + j;
+                        rail.addLoad(motion[w].point, -forces[v][2 * j + 1],
+                                     -(layout.wheels[w].static_load_N + forces[v][2 * j]), modal_force);
+                    }
+                const Eigen::VectorXd next = modes.solve(modal_force);
+                const double size = next.norm(), change = (next - qddot).norm();
+                converged = change <= st.tolerance * size && vehicle_change <= st.tolerance;
+                qddot = next;
+            }
+            modes.acceptStep(qddot);
+            for (RailFollowingVehicle& veh : vehicles) veh.acceptStep();
+            ++r.steps;
+            r.iterations += iteration;
+            r.max_step_iterations = std::max(r.max_step_iterations, iteration);
+            if (!converged) ++r.unconverged_steps;
+        }
+        if (!modes.getQ().allFinite() || !modes.getQddot().allFinite()) {
+            std::ostringstream m;
+            m << "the simulation diverged at t = " << t
+              << " s: the bridge's modal state is not finite (try a smaller [staggered] step_s)";
+            throw SimulationDiverged(m.str());
+        }
+        r.time_s[k] = k / settings.output_rate_hz;
+        r.q.row(k) = modes.getQ().transpose();
+        r.qddot.row(k) = modes.getQddot().transpose();
+        bool lifted = false;
+        for (int v = 0; v < vehicle_count; ++v) {
+            const Eigen::Vector3d a = vehicles[v].getCarBodyAcceleration();
+            r.carbody_vertical_mps2(k, v) = a.z();
+            r.carbody_lateral_mps2(k, v) = a.y();
+            for (int j = 0; j < vehicles[v].getWheelCount(); ++j) {
+                const int w = first_wheel[v] + j;
+                r.wheel_normal_N(k, w) = layout.wheels[w].static_load_N + forces[v][2 * j];
+                r.wheel_lateral_N(k, w) = forces[v][2 * j + 1];
+                lifted = lifted || r.wheel_normal_N(k, w) < 0;
+            }
+        }
+        if (lifted) ++r.lost_contact_samples;  // the rail would have to pull the wheel down
+        const auto now = std::chrono::steady_clock::now();
+        if (progress && now - last_report > std::chrono::seconds(1)) {
+            progress(r.time_s[k], t_end);
+            last_report = now;
+        }
+    }
+    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+}
+
+}  // namespace tb

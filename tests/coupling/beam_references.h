@@ -1,0 +1,123 @@
+// References for the solvers' tests (and the beam and trains they run on) that share none of the solvers' code:
+// Yang & Yau's sprung mass on a simply supported beam (1997), integrated by
+// fixed-step RK4 on the modal equations, and Fryba's closed-form moving force.
+#pragma once
+
+#include "bridge/analytic_bridge.h"
+#include "bridge/modal_bridge.h"
+#include "solvers/results.h"
+#include "vehicle/consist.h"
+
+#include <string>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace tb {
+
+inline constexpr double kG = 9.80665;
+inline constexpr double kL = 25, kEI = 8.323e9, kMu = 2303;  // yang_yau_beam.toml
+inline constexpr double kMv = 5750, kKv = 1595e3, kMw = 5;   // quarter_car.urdf
+inline constexpr int kModes = 10;
+inline constexpr double kSpeed = 100 / 3.6;
+
+inline double phi(int n, double x) {
+    return x <= 0 || x >= kL ? 0 : std::sqrt(2 / (kMu * kL)) * std::sin(n * M_PI * x / kL);
+}
+inline double omega(int n) { return std::pow(n * M_PI / kL, 2) * std::sqrt(kEI / kMu); }
+
+struct Peaks {
+    double midspan_m = 0, body_mps2 = 0;
+};
+
+// The sprung mass with a massless wheel that stays on the beam (the study's
+// perfect contact), or with the 5 kg wheelset on a contact spring of total
+// stiffness kc. State: q (modes), qdot, y, ydot, [zw, zwdot].
+inline Peaks integrateReference(double kc, double dt = 2e-5) {
+    const bool spring = kc > 0;
+    const int n = kModes, size = 2 * n + (spring ? 4 : 2);
+    auto rhs = [&](double t, const std::vector<double>& s) {
+        std::vector<double> d(size, 0);
+        const double x = kSpeed * t;
+        double w = 0;
+        for (int i = 0; i < n; ++i) w += phi(i + 1, x) * s[i];
+        const double y = s[2 * n];
+        double force;  // pressing wheel and rail together
+        if (spring) {
+            const double zw = s[2 * n + 2];
+            force = (kMv + kMw) * kG + kc * (w - zw);
+            d[2 * n + 2] = s[2 * n + 3];
+            d[2 * n + 3] = (kc * (w - zw) - kKv * (zw - y)) / kMw;
+            d[2 * n + 1] = -kKv * (y - zw) / kMv;
+        } else {
+            force = kMv * kG + kKv * (w - y);
+            d[2 * n + 1] = kKv * (w - y) / kMv;
+        }
+        d[2 * n] = s[2 * n + 1];
+        for (int i = 0; i < n; ++i) {
+            d[i] = s[n + i];
+            d[n + i] = -omega(i + 1) * omega(i + 1) * s[i] - phi(i + 1, x) * force;
+        }
+        return d;
+    };
+    std::vector<double> s(size, 0);
+    Peaks p;
+    const int steps = static_cast<int>(std::round(kL / kSpeed / dt));
+    for (int k = 0; k < steps; ++k) {
+        const double t = k * dt;
+        auto add = [&](const std::vector<double>& a, const std::vector<double>& b, double h) {
+            std::vector<double> r(size);
+            for (int i = 0; i < size; ++i) r[i] = a[i] + h * b[i];
+            return r;
+        };
+        const auto k1 = rhs(t, s), k2 = rhs(t + dt / 2, add(s, k1, dt / 2)),
+                   k3 = rhs(t + dt / 2, add(s, k2, dt / 2)), k4 = rhs(t + dt, add(s, k3, dt));
+        for (int i = 0; i < size; ++i) s[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+        double w = 0;
+        for (int i = 0; i < n; ++i) w += phi(i + 1, kL / 2) * s[i];
+        p.midspan_m = std::max(p.midspan_m, std::abs(w));
+        p.body_mps2 = std::max(p.body_mps2, std::abs(rhs(t + dt, s)[2 * n + 1]));
+    }
+    return p;
+}
+
+inline ModalBridge makeBeam(double damping = 0) {
+    SimplySupportedSpans s;
+    s.length_m = kL;
+    s.EI_Nm2 = kEI;
+    s.mass_per_length_kg_m = kMu;
+    s.damping_ratio = damping;
+    s.modes_per_span = kModes;
+    return makeSimplySupportedBridge(s);
+}
+
+inline Peaks calcPeaks(const Results& r, const ModalBridge& b) {
+    const Eigen::VectorXd w = r.q * b.findOutput("midspan").row.transpose();
+    return {w.cwiseAbs().maxCoeff(), r.carbody_vertical_mps2.cwiseAbs().maxCoeff()};
+}
+
+inline Train readTestTrain(const char* name) {
+    return readTrain(std::string(TRAINBRIDGE_SOURCE_DIR) + "/tests/testdata/coupling/" + name);
+}
+
+// Fryba's undamped moving force P (downward) on the beam, midspan
+// deflection (down negative) at time t after entering:
+// w = -sum 2P/(mu L) / (omega_n^2 - Omega_n^2) [sin(Omega_n t) - Omega_n/omega_n sin(omega_n t)] sin(n pi/2),
+// Omega_n = n pi v / L; at Omega_n = omega_n its limit (sin - Omega t cos)/(2 Omega^2).
+inline double calcFrybaMidspan(double P, double v, double t, double L = kL, double EI = kEI,
+                               double mu = kMu, int terms = 200) {
+    double w = 0;
+    for (int n = 1; n <= terms; ++n) {
+        const double Om = n * M_PI * v / L, om = std::pow(n * M_PI / L, 2) * std::sqrt(EI / mu);
+        const double shape = std::sin(n * M_PI / 2);
+        if (shape == 0) continue;
+        const double response = std::abs(om - Om) < 1e-9 * om
+                                    ? (std::sin(Om * t) - Om * t * std::cos(Om * t)) / (2 * Om * Om)
+                                    : (std::sin(Om * t) - Om / om * std::sin(om * t)) / (om * om - Om * Om);
+        w -= 2 * P / (mu * L) * response * shape;
+    }
+    return w;
+}
+
+}  // namespace tb

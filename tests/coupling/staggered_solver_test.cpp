@@ -1,0 +1,101 @@
+// The staggered Newmark-beta solver against references that share none of
+// its code (beam_references.h: Yang & Yau's sprung mass integrated by RK4),
+// against the monolithic Simbody solver on the same run, under step halving,
+// and with its convergence tolerance.
+#include "beam_references.h"
+#include "solvers/monolithic_solver.h"
+#include "solvers/staggered_solver.h"
+
+#include <gtest/gtest.h>
+
+namespace tb {
+namespace {
+
+RunSettings makeSettings() {
+    RunSettings r;
+    r.placement.speed_m_s = kSpeed;
+    r.placement.front_x0_m = 0;
+    r.free_vibration_s = 0;
+    r.output_rate_hz = 2000;
+    r.staggered.step_s = 5e-4;
+    return r;
+}
+
+TEST(StaggeredSolver, SprungMassOnBeamMatchesPerfectContactReference) {
+    // The study's assumption, wheels on the rail, is the reference's massless
+    // wheel (ours weighs 5 kg against the body's 5750): 1%.
+    const ModalBridge beam = makeBeam();
+    const Results r = runStaggered(readTestTrain("quarter_car_train.toml"), beam, makeSettings());
+    const Peaks ours = calcPeaks(r, beam), ref = integrateReference(0);
+    RecordProperty("midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
+    RecordProperty("body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
+    EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, 0.01) << ours.midspan_m << " vs " << ref.midspan_m;
+    EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, 0.01) << ours.body_mps2 << " vs " << ref.body_mps2;
+    EXPECT_EQ(r.unconverged_steps, 0);
+    EXPECT_EQ(r.lost_contact_samples, 0);
+}
+
+TEST(StaggeredSolver, AgreesWithTheMonolithicSolverOverTheWholeHistory) {
+    const ModalBridge beam = makeBeam(0.025);
+    const Train train = readTestTrain("quarter_car_train.toml");
+    RunSettings s = makeSettings();
+    s.free_vibration_s = 0.5;
+    s.integrator.accuracy = 1e-7;
+    s.integrator.max_step_s = 1e-3;
+    const Results a = runMonolithic(train, beam, s), b = runStaggered(train, beam, s);
+    ASSERT_EQ(a.time_s.size(), b.time_s.size());
+    const Eigen::VectorXd row = beam.findOutput("midspan").row.transpose();
+    const Eigen::VectorXd wa = a.q * row, wb = b.q * row;
+    const double worst = (wa - wb).cwiseAbs().maxCoeff() / wa.cwiseAbs().maxCoeff();
+    const double body = (a.carbody_vertical_mps2 - b.carbody_vertical_mps2).cwiseAbs().maxCoeff() /
+                        a.carbody_vertical_mps2.cwiseAbs().maxCoeff();
+    RecordProperty("worst_deflection_difference_of_peak", std::to_string(worst));
+    RecordProperty("worst_body_acceleration_difference_of_peak", std::to_string(body));
+    EXPECT_LT(worst, 0.005);
+    EXPECT_LT(body, 0.01);
+    // Wheel loads: static plus the rail's reaction, the same in both.
+    const double load = (a.wheel_normal_N - b.wheel_normal_N).cwiseAbs().maxCoeff() / a.wheel_static_N[0];
+    EXPECT_LT(load, 0.005);
+}
+
+TEST(StaggeredSolver, HalvingTheStepChangesPeaksByLessThanHalfAPercent) {
+    const ModalBridge beam = makeBeam(0.025);
+    const Train train = readTestTrain("quarter_car_train.toml");
+    RunSettings coarse = makeSettings(), fine = makeSettings();
+    coarse.output_rate_hz = fine.output_rate_hz = 1000;
+    coarse.staggered.step_s = 1e-3;
+    fine.staggered.step_s = 5e-4;
+    const Peaks a = calcPeaks(runStaggered(train, beam, coarse), beam);
+    const Peaks b = calcPeaks(runStaggered(train, beam, fine), beam);
+    RecordProperty("midspan_change", std::to_string(a.midspan_m / b.midspan_m - 1));
+    RecordProperty("body_acceleration_change", std::to_string(a.body_mps2 / b.body_mps2 - 1));
+    EXPECT_NEAR(a.midspan_m / b.midspan_m, 1, 0.005);
+    EXPECT_NEAR(a.body_mps2 / b.body_mps2, 1, 0.005);
+}
+
+TEST(StaggeredSolver, ConvergesToItsToleranceAndSaysWhenItCannot) {
+    const ModalBridge beam = makeBeam(0.025);
+    const Train train = readTestTrain("quarter_car_train.toml");
+    RunSettings loose = makeSettings(), tight = makeSettings(), capped = makeSettings();
+    loose.staggered.tolerance = 1e-3;
+    tight.staggered.tolerance = 1e-10;
+    capped.staggered.tolerance = 1e-10;
+    capped.staggered.max_iterations = 1;
+    const Results a = runStaggered(train, beam, loose), b = runStaggered(train, beam, tight);
+    EXPECT_EQ(a.unconverged_steps, 0);
+    EXPECT_EQ(b.unconverged_steps, 0);
+    EXPECT_GT(b.iterations, a.iterations);  // a tighter tolerance costs iterations
+    // The accepted accelerations are within the tolerance of the converged ones.
+    const Eigen::VectorXd row = beam.findOutput("midspan").row.transpose();
+    const Eigen::VectorXd aa = a.qddot * row, ab = b.qddot * row;
+    const double change = (aa - ab).cwiseAbs().maxCoeff() / ab.cwiseAbs().maxCoeff();
+    RecordProperty("acceleration_change_at_1e-3", std::to_string(change));
+    EXPECT_LT(change, 1e-3);
+    // One pass per step cannot meet 1e-10: every step where the train loads the beam says so.
+    const Results c = runStaggered(train, beam, capped);
+    EXPECT_GT(c.unconverged_steps, c.steps / 2);
+    EXPECT_EQ(c.max_step_iterations, 1);
+}
+
+}  // namespace
+}  // namespace tb
