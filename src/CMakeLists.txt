@@ -35,6 +35,7 @@ add_library(trainbridge_core STATIC
   coupling/train_wheels.cpp
   coupling/modal_bridge_force.cpp
   coupling/train_on_bridge.cpp
+  solvers/results.cpp
   solvers/run_settings.cpp
   solvers/monolithic_solver.cpp
   solvers/rail_following_vehicle.cpp

@@ -50,16 +50,7 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
     const int n = bridge.getModeCount(), vehicles = system.getVehicleCount();
     const int wheels = force.getWheelCount();
 
-    Results r;
-    r.solver = "monolithic";
-    r.speed_m_s = settings.placement.speed_m_s;
-    r.time_s.resize(samples);
-    r.q.resize(samples, n);
-    r.qddot.resize(samples, n);
-    r.carbody_vertical_mps2.resize(samples, vehicles);
-    r.carbody_lateral_mps2.resize(samples, vehicles);
-    r.wheel_normal_N.resize(samples, wheels);
-    r.wheel_lateral_N.resize(samples, wheels);
+    Results r = allocateResults("monolithic", settings.placement.speed_m_s, samples, n, vehicles, wheels);
     r.wheel_vehicle = system.getWheelVehicles();
     r.wheel_names = system.getWheelNames();
     for (const TrainVehicle& v : train.vehicles) r.vehicle_type.push_back(train.types[v.type].name);

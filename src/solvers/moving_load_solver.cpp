@@ -72,13 +72,12 @@ Results runMovingLoads(const ModalBridge& bridge, const std::vector<MovingLoad>&
             rail.addLoad(rail.findPoint(l.rail_line, x0 + speed * t + l.x_ref_m), 0, -l.load_N, p);
         return Eigen::ArrayXd(p);
     };
-    Results r;
-    r.solver = "moving-load";
-    r.speed_m_s = speed;
-    r.time_s.resize(samples);
-    r.q.resize(samples, n);
-    r.qddot.resize(samples, n);
+    Results r = allocateResults("moving-load", speed, samples, n, 0, loads.size());
     Eigen::ArrayXd q = Eigen::ArrayXd::Zero(n), qdot = q, p = calcModalForce(0);
+    // Samples gathered a block at a time and written to the (samples x modes)
+    // histories as blocks: a row at a time would touch a cache line per mode.
+    constexpr int kBlock = 64;
+    Eigen::MatrixXd q_block(n, kBlock), qddot_block(n, kBlock);
     for (int k = 0; k < samples; ++k) {
         for (int sub = 0; k > 0 && sub < substeps; ++sub) {
             const Eigen::ArrayXd next = calcModalForce(((k - 1) * substeps + sub + 1) * h);
@@ -87,8 +86,13 @@ Results runMovingLoads(const ModalBridge& bridge, const std::vector<MovingLoad>&
             ++r.steps;
         }
         r.time_s[k] = k / settings.output_rate_hz;
-        r.q.row(k) = q.matrix().transpose();
-        r.qddot.row(k) = (p - two_zeta_omega * qdot - omega2 * q).matrix().transpose();
+        q_block.col(k % kBlock) = q.matrix();
+        qddot_block.col(k % kBlock) = (p - two_zeta_omega * qdot - omega2 * q).matrix();
+        if (k % kBlock == kBlock - 1 || k == samples - 1) {
+            const int first = k - k % kBlock, count = k % kBlock + 1;
+            r.q.middleRows(first, count) = q_block.leftCols(count).transpose();
+            r.qddot.middleRows(first, count) = qddot_block.leftCols(count).transpose();
+        }
     }
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
@@ -101,11 +105,7 @@ Results runMovingLoad(const Train& train, const ModalBridge& bridge, const RunSe
     for (const TrainWheel& w : layout.wheels) loads.push_back({w.rail_line, w.x_ref_m, w.static_load_N});
     Results r = runMovingLoads(bridge, loads, settings,
                                calcEndTime(settings, layout.last_axle_m, bridge.length_m));
-    const int samples = r.time_s.size();
-    r.carbody_vertical_mps2.resize(samples, 0);
-    r.carbody_lateral_mps2.resize(samples, 0);
-    r.wheel_normal_N.resize(samples, loads.size());
-    r.wheel_lateral_N = Eigen::MatrixXd::Zero(samples, loads.size());
+    r.wheel_lateral_N.setZero();
     for (size_t w = 0; w < loads.size(); ++w) {
         r.wheel_normal_N.col(w).setConstant(loads[w].load_N);
         r.wheel_static_N.push_back(loads[w].load_N);

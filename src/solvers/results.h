@@ -33,4 +33,9 @@ struct Results {
     int max_step_iterations = 0;
 };
 
+// Results with every history sized (samples x modes, vehicles, wheels) for
+// a solver to fill in.
+Results allocateResults(const std::string& solver, double speed_m_s, int samples, int modes,
+                        int vehicles, int wheels);
+
 }  // namespace tb

@@ -89,16 +89,7 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
     }
     NewmarkModes modes(bridge, scheme);
 
-    Results r;
-    r.solver = "staggered";
-    r.speed_m_s = speed;
-    r.time_s.resize(samples);
-    r.q.resize(samples, n);
-    r.qddot.resize(samples, n);
-    r.carbody_vertical_mps2.resize(samples, vehicle_count);
-    r.carbody_lateral_mps2.resize(samples, vehicle_count);
-    r.wheel_normal_N.resize(samples, wheel_count);
-    r.wheel_lateral_N.resize(samples, wheel_count);
+    Results r = allocateResults("staggered", speed, samples, n, vehicle_count, wheel_count);
     for (const TrainWheel& w : layout.wheels) {
         r.wheel_vehicle.push_back(w.vehicle);
         r.wheel_names.push_back(w.name);

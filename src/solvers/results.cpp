@@ -1,0 +1,48 @@
+#include "solvers/results.h"
+
+#ifdef __linux__
+#include <sys/mman.h>
+
+#include <cstdint>
+#endif
+
+namespace tb {
+namespace {
+
+// The modal histories are the run's largest memory (300 modes at 500 Hz:
+// 11 MB each). Touching fresh 4 KiB pages costs ~13 us each on the virtual
+// machines we measure, most of a moving-load run; transparent huge pages,
+// where the kernel offers them, make that a few faults.
+void adviseHugePages(Eigen::MatrixXd& m) {
+#ifdef __linux__
+    constexpr std::uintptr_t kPage = 4096;
+    std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(m.data());
+    std::uintptr_t end = begin + m.size() * sizeof(double);
+    begin = (begin + kPage - 1) & ~(kPage - 1);
+    end &= ~(kPage - 1);
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+    (void)m;
+#endif
+}
+
+}  // namespace
+
+Results allocateResults(const std::string& solver, double speed_m_s, int samples, int modes,
+                        int vehicles, int wheels) {
+    Results r;
+    r.solver = solver;
+    r.speed_m_s = speed_m_s;
+    r.time_s.resize(samples);
+    r.q.resize(samples, modes);
+    r.qddot.resize(samples, modes);
+    adviseHugePages(r.q);
+    adviseHugePages(r.qddot);
+    r.carbody_vertical_mps2.resize(samples, vehicles);
+    r.carbody_lateral_mps2.resize(samples, vehicles);
+    r.wheel_normal_N.resize(samples, wheels);
+    r.wheel_lateral_N.resize(samples, wheels);
+    return r;
+}
+
+}  // namespace tb
