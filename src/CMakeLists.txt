@@ -42,11 +42,13 @@ add_library(trainbridge_core STATIC
   solvers/staggered_solver.cpp
   solvers/moving_load_solver.cpp
   solvers/run_solver.cpp
+  solvers/critical_speed.cpp
   solvers/scenario.cpp
   signal/lowpass.cpp
   signal/spectrum.cpp
   output/run_outputs.cpp
   output/compare_outputs.cpp
+  output/sweep_outputs.cpp
 )
 # The default scenario is embedded in the command; its paths stay relative
 # to where it lives in the source tree.
@@ -70,6 +72,7 @@ add_executable(trainbridge
   cli/main.cpp
   cli/run_command.cpp
   cli/compare_command.cpp
+  cli/sweep_command.cpp
   cli/vehicle_modes_command.cpp
   cli/train_info_command.cpp
   cli/bridge_modes_command.cpp

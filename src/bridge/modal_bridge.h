@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,6 +49,9 @@ struct ModalBridge {
     std::vector<RecoveryRow> outputs;
 
     int getModeCount() const { return frequency_hz.size(); }
+    // omega = 2 pi f, and the diagonal of eq. (5), C* = 2 zeta omega (mass-normalised modes).
+    Eigen::VectorXd calcAngularFrequencies() const { return 2 * M_PI * frequency_hz; }
+    Eigen::VectorXd calcModalDamping() const { return 2 * damping_ratio.cwiseProduct(calcAngularFrequencies()); }
     // Shapes of rail line `line` at x (eq. 12), one value per mode; zero off the bridge.
     Eigen::RowVectorXd calcVerticalShapesAt(int line, double x_m) const;
     Eigen::RowVectorXd calcLateralShapesAt(int line, double x_m) const;

@@ -17,6 +17,7 @@ struct CommandFailed {
 
 void addRunCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
+void addSweepCommand(CLI::App& app);
 void addVehicleModesCommand(CLI::App& app);
 void addTrainInfoCommand(CLI::App& app);
 void addBridgeModesCommand(CLI::App& app);

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     tb::cli::addRunCommand(app);
     tb::cli::addCompareCommand(app);
+    tb::cli::addSweepCommand(app);
     tb::cli::addVehicleModesCommand(app);
     tb::cli::addTrainInfoCommand(app);
     tb::cli::addBridgeModesCommand(app);

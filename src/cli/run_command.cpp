@@ -36,9 +36,16 @@ void run(const Options& o) {
 Results runScenarioSolver(const Scenario& s, const std::string& solver, const Train& train,
                           const ModalBridge& bridge, const char* command) {
     try {
-        return runSolver(solver, train, bridge, s.run, [](double t, double t_end) {
+        Results r = runSolver(solver, train, bridge, s.run, [](double t, double t_end) {
             std::fprintf(stderr, "\r  t = %.2f of %.2f s", t, t_end);
         });
+        if (r.unconverged_steps > 0)
+            std::cerr << "\n  warning: " << r.unconverged_steps << " of " << r.steps
+                      << " steps reached [staggered] max_iterations unconverged (the first at t = "
+                      << r.first_unconverged_time_s << " s); results written, see summary.json iterations\n";
+        return r;
+    } catch (const std::invalid_argument& e) {  // settings the solver cannot use
+        throw InputError(s.file, s.findLine("solver"), solver + ": " + e.what());
     } catch (const SimulationDiverged& e) {
         std::cerr << "\ntrainbridge " << command << ": " << solver << ": " << e.what() << "; nothing written\n";
         throw CommandFailed{3};

@@ -10,9 +10,8 @@ ModalBridgeForce::ModalBridgeForce(const SimTK::GeneralForceSubsystem& forces,
                                    double speed_m_s, double front_x0_m)
     : forces_(forces), matter_(matter), wheels_(std::move(wheels)),
       speed_m_s_(speed_m_s), front_x0_m_(front_x0_m), rail_(bridge) {
-    const Eigen::VectorXd omega = 2 * M_PI * bridge.frequency_hz;
-    omega2_ = omega.cwiseAbs2();
-    two_zeta_omega_ = 2 * bridge.damping_ratio.cwiseProduct(omega);
+    omega2_ = bridge.calcAngularFrequencies().cwiseAbs2();
+    two_zeta_omega_ = bridge.calcModalDamping();
 }
 
 void ModalBridgeForce::realizeTopology(SimTK::State& state) const {

@@ -4,7 +4,11 @@ namespace tb {
 
 RailShapes::RailShapes(const ModalBridge& bridge) {
     for (const RailLine& line : bridge.rail_lines) {
-        lines_.push_back(&line);
+        RailLine positions;
+        positions.name = line.name;
+        positions.y_m = line.y_m;
+        positions.x_m = line.x_m;
+        lines_.push_back(positions);
         vertical_.push_back(line.vertical_m.transpose());
         lateral_.push_back(line.lateral_m.transpose());
     }
@@ -13,9 +17,9 @@ RailShapes::RailShapes(const ModalBridge& bridge) {
 RailShapes::Point RailShapes::findPoint(int line, double x_m) const {
     Point p;
     p.line = line;
-    p.segment = findRailSegment(*lines_[line], x_m);
+    p.segment = findRailSegment(lines_[line], x_m);
     if (p.segment.alpha1 + p.segment.alpha2 > 0) {
-        const std::vector<double>& x = lines_[line]->x_m;
+        const std::vector<double>& x = lines_[line].x_m;
         p.inverse_length_1_m = 1 / (x[p.segment.node + 1] - x[p.segment.node]);
     }
     return p;

@@ -41,7 +41,7 @@ private:
     double interpolate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const;
     double differentiate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const;
 
-    std::vector<const RailLine*> lines_;
+    std::vector<RailLine> lines_;  // positions only: the shapes are below, node by node
     std::vector<Eigen::MatrixXd> vertical_, lateral_;  // per line: modes x nodes
 };
 

@@ -18,17 +18,14 @@ constexpr double kRailScale_m = 1e-3, kRailAccelerationScale_mps2 = 1.0;
 TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
                              const TrainPlacement& placement, const ContactSettings& contact)
     : matter_(system_), forces_(system_) {
-    const TrainLayout layout = layTrain(train, bridge, placement.track);
+    const TrainLayout layout = calcTrainLayout(train, bridge, placement.track);
     last_axle_m_ = layout.last_axle_m;
     std::vector<std::vector<SimTK::MobilizedBodyIndex>> mobods;
     for (int v = 0; v < static_cast<int>(train.vehicles.size()); ++v) {
         // Travelling frame: x = 0 at the leading axle, x forward.
         const VehicleSpec& spec = train.types[train.vehicles[v].type].spec;
         mobods.push_back(addVehicle(matter_, forces_, spec, layout.vehicle_origin_m[v]));
-        int heaviest = 0;
-        for (int b = 1; b < static_cast<int>(spec.bodies.size()); ++b)
-            if (spec.bodies[b].mass_kg > spec.bodies[heaviest].mass_kg) heaviest = b;
-        car_bodies_.push_back(mobods.back()[heaviest]);
+        car_bodies_.push_back(mobods.back()[spec.findCarBody()]);
     }
     std::vector<WheelContact> wheels;
     for (const TrainWheel& t : layout.wheels) {
@@ -65,7 +62,7 @@ TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
         for (const RailLine& line : bridge.rail_lines)
             largest = std::max({largest, line.vertical_m.col(i).cwiseAbs().maxCoeff(),
                                 line.lateral_m.col(i).cwiseAbs().maxCoeff()});
-        const double omega = 2 * M_PI * bridge.frequency_hz[i];
+        const double omega = bridge.calcAngularFrequencies()[i];
         const double per_q = largest * std::max(1 / kRailScale_m, omega * omega / kRailAccelerationScale_mps2);
         z_weights_[i] = per_q;
         z_weights_[n + i] = per_q / omega;

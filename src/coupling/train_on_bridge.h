@@ -6,6 +6,7 @@
 #pragma once
 
 #include "bridge/modal_bridge.h"
+#include "coupling/coupling_settings.h"
 #include "coupling/modal_bridge_force.h"
 #include "vehicle/consist.h"
 
@@ -16,19 +17,6 @@
 #include <vector>
 
 namespace tb {
-
-struct ContactSettings {
-    std::string law = "hertz";     // "hertz": linearised at each wheel's static load; "linear"
-    double stiffness_N_m = 0;      // per wheel, for law = "linear"
-    double lateral_stiffness_N_m = 1e8;  // per wheel: the wheelset follows the rail laterally
-    double wheel_radius_m = 0;     // 0: the wheelset's centre height in its URDF
-};
-
-struct TrainPlacement {
-    int track = 1;                 // runs on rail lines trackN_left/right (or the bridge's single line)
-    double speed_m_s = 0;
-    double front_x0_m = 0;         // the leading axle's position at t = 0 (negative: before the bridge)
-};
 
 class TrainOnBridge {
 public:

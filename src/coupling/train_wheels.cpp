@@ -10,11 +10,14 @@ constexpr double kHalfContactSpacing_m = 0.75;
 
 }  // namespace
 
-TrainLayout layTrain(const Train& train, const ModalBridge& bridge, int track) {
+TrainLayout calcTrainLayout(const Train& train, const ModalBridge& bridge, int track) {
     const auto [left, right] = bridge.findTrackRails(track);
     if (left < 0)
         throw InputError(bridge.name, 0, "the bridge has no rail lines track" +
                                              std::to_string(track) + "_left/_right");
+    if (left != right && bridge.rail_lines[left].y_m <= bridge.rail_lines[right].y_m)
+        throw InputError(bridge.name, 0, "rail line " + bridge.rail_lines[left].name +
+                                             " must lie left of (y above) " + bridge.rail_lines[right].name);
     const double half_spacing = left != right
                                     ? 0.5 * (bridge.rail_lines[left].y_m - bridge.rail_lines[right].y_m)
                                     : kHalfContactSpacing_m;
@@ -37,7 +40,6 @@ TrainLayout layTrain(const Train& train, const ModalBridge& bridge, int track) {
                 TrainWheel w;
                 w.vehicle = v;
                 w.wheelset = wheelsets[k];
-                w.side = side;
                 w.rail_line = side > 0 ? left : right;
                 w.x_ref_m = origin + type.spec.bodies[wheelsets[k]].com_m.x();
                 w.y_m = side * half_spacing;

@@ -17,7 +17,6 @@ namespace tb {
 struct TrainWheel {
     int vehicle = 0;         // from the front
     int wheelset = 0;        // body index in the vehicle's spec
-    int side = +1;           // +1 left, -1 right
     int rail_line = 0;       // in ModalBridge::rail_lines
     double x_ref_m = 0;      // travelling frame: the leading axle at 0, x forward
     double y_m = 0;          // contact point, lateral (y left), track frame
@@ -35,6 +34,6 @@ struct TrainLayout {
 
 // The train on `track` (rail lines trackN_left/right, or a bridge's only line
 // twice with contact points 1.5 m apart). InputError when the bridge lacks them.
-TrainLayout layTrain(const Train& train, const ModalBridge& bridge, int track);
+TrainLayout calcTrainLayout(const Train& train, const ModalBridge& bridge, int track);
 
 }  // namespace tb

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <iomanip>
+#include <stdexcept>
 
 namespace tb {
 namespace {
@@ -40,89 +41,85 @@ nlohmann::json diffVehicles(const nlohmann::json& a, const nlohmann::json& b) {
     return d;
 }
 
-Eigen::VectorXd findFiltered(const BridgeHistories& h, const std::string& point) {
+const Eigen::VectorXd& findFiltered(const BridgeHistories& h, const std::string& point) {
     for (const BridgeHistories::Point& p : h.points)
         if (p.name == point) return p.filtered;
-    return {};
+    throw std::invalid_argument("compare: no history of the spectrum point " + point);
 }
 
-struct SolverRecord {
-    const Results* run;
-    nlohmann::json summary;
-    Eigen::VectorXd filtered;  // at the spectrum point
+// Everything compare.json and the spectra are made of, computed once.
+struct Comparison {
+    std::vector<BridgeHistories> histories;      // per run
+    std::vector<nlohmann::json> summaries;       // per run
+    std::vector<std::string> spectrum_columns;   // each run's, then each pair's difference
+    std::vector<AmplitudeSpectrum> spectra;
+    nlohmann::json json;
 };
+
+Comparison calcComparison(const std::vector<Results>& runs, const ModalBridge& bridge, const Scenario& s) {
+    Comparison c;
+    const std::string& point = s.output.findSpectrumPoint();
+    const double rate = s.run.output_rate_hz;
+    for (const Results& r : runs) {
+        c.histories.push_back(calcBridgeHistories(r, bridge, s));
+        c.summaries.push_back(summariseRun(r, c.histories.back()));
+        c.spectrum_columns.push_back(r.solver + "_amplitude_mps2");
+        c.spectra.push_back(calcAmplitudeSpectrum(findFiltered(c.histories.back(), point), rate));
+    }
+    nlohmann::json& j = c.json;
+    j["scenario"] = s.file;
+    j["solvers"] = nlohmann::json::object();
+    for (size_t a = 0; a < runs.size(); ++a) j["solvers"][runs[a].solver] = c.summaries[a];
+    j["differences"] = nlohmann::json::object();
+    j["spectral_difference"] = {{"point", point}, {"quantity", "acceleration_filtered_mps2"}};
+    for (size_t a = 0; a < runs.size(); ++a)
+        for (size_t b = a + 1; b < runs.size(); ++b) {
+            const std::string &A = runs[a].solver, &B = runs[b].solver;
+            j["differences"][B + "_vs_" + A] = {{"relative_to", A},
+                                                {"points", diffGroup(c.summaries[a], c.summaries[b], "points")},
+                                                {"strains", diffGroup(c.summaries[a], c.summaries[b], "strains")},
+                                                {"studs", diffGroup(c.summaries[a], c.summaries[b], "studs")},
+                                                {"vehicles", diffVehicles(c.summaries[a], c.summaries[b])}};
+            const Eigen::VectorXd& fa = findFiltered(c.histories[a], point);
+            const Eigen::VectorXd diff = findFiltered(c.histories[b], point) - fa;
+            const AmplitudeSpectrum sp = calcAmplitudeSpectrum(diff, rate);
+            int peak = 0;
+            sp.amplitude.maxCoeff(&peak);
+            j["spectral_difference"][B + "_vs_" + A] = {
+                {"peak_frequency_hz", sp.frequency_hz[peak]},
+                {"peak_amplitude_mps2", sp.amplitude[peak]},
+                {"max_abs_difference_mps2", diff.cwiseAbs().maxCoeff()},
+                {"rms_ratio", fa.norm() > 0 ? diff.norm() / fa.norm() : 0.0}};
+            c.spectrum_columns.push_back(B + "_minus_" + A + "_amplitude_mps2");
+            c.spectra.push_back(sp);
+        }
+    return c;
+}
 
 }  // namespace
 
 nlohmann::json compareRuns(const std::vector<Results>& runs, const ModalBridge& bridge, const Scenario& s) {
-    const std::string& point = s.output.findSpectrumPoint();
-    std::vector<SolverRecord> records;
-    for (const Results& r : runs) {
-        const BridgeHistories h = calcBridgeHistories(r, bridge, s);
-        records.push_back({&r, summariseRun(r, h), findFiltered(h, point)});
-    }
-    nlohmann::json j;
-    j["scenario"] = s.file;
-    j["solvers"] = nlohmann::json::object();
-    for (const SolverRecord& rec : records) j["solvers"][rec.run->solver] = rec.summary;
-    j["differences"] = nlohmann::json::object();
-    j["spectral_difference"] = {{"point", point}, {"quantity", "acceleration_filtered_mps2"}};
-    for (size_t a = 0; a < records.size(); ++a)
-        for (size_t b = a + 1; b < records.size(); ++b) {
-            const SolverRecord &A = records[a], &B = records[b];
-            const std::string pair = B.run->solver + "_vs_" + A.run->solver;
-            j["differences"][pair] = {{"relative_to", A.run->solver},
-                                      {"points", diffGroup(A.summary, B.summary, "points")},
-                                      {"strains", diffGroup(A.summary, B.summary, "strains")},
-                                      {"studs", diffGroup(A.summary, B.summary, "studs")},
-                                      {"vehicles", diffVehicles(A.summary, B.summary)}};
-            const Eigen::VectorXd diff = B.filtered - A.filtered;
-            const AmplitudeSpectrum sp = calcAmplitudeSpectrum(diff, s.run.output_rate_hz);
-            int peak = 0;
-            sp.amplitude.maxCoeff(&peak);
-            const double ref = A.filtered.norm();
-            j["spectral_difference"][pair] = {
-                {"peak_frequency_hz", sp.frequency_hz[peak]},
-                {"peak_amplitude_mps2", sp.amplitude[peak]},
-                {"max_abs_difference_mps2", diff.cwiseAbs().maxCoeff()},
-                {"rms_ratio", ref > 0 ? diff.norm() / ref : 0.0}};
-        }
-    return j;
+    return calcComparison(runs, bridge, s).json;
 }
 
 void writeCompareOutputs(const std::vector<Results>& runs, const ModalBridge& bridge, const Scenario& s,
                          const std::string& dir) {
-    const nlohmann::json j = compareRuns(runs, bridge, s);
+    const Comparison c = calcComparison(runs, bridge, s);
     std::filesystem::create_directories(dir);
-    for (const Results& r : runs) writeRunOutputs(r, bridge, s, dir + "/" + r.solver);
-
-    // The spectra: each solver's, and each pair's difference.
-    const std::string& point = s.output.findSpectrumPoint();
-    std::vector<std::string> columns;
-    std::vector<Eigen::VectorXd> filtered;
-    for (const Results& r : runs) filtered.push_back(findFiltered(calcBridgeHistories(r, bridge, s), point));
-    std::vector<AmplitudeSpectrum> spectra;
-    for (size_t a = 0; a < runs.size(); ++a) {
-        columns.push_back(runs[a].solver + "_amplitude_mps2");
-        spectra.push_back(calcAmplitudeSpectrum(filtered[a], s.run.output_rate_hz));
-    }
-    for (size_t a = 0; a < runs.size(); ++a)
-        for (size_t b = a + 1; b < runs.size(); ++b) {
-            columns.push_back(runs[b].solver + "_minus_" + runs[a].solver + "_amplitude_mps2");
-            spectra.push_back(calcAmplitudeSpectrum(filtered[b] - filtered[a], s.run.output_rate_hz));
-        }
-    writeFileAtomically(dir + "/spectrum_" + point + ".csv", "the acceleration spectra", [&](std::ostream& f) {
-        f << "frequency_hz";
-        for (const std::string& c : columns) f << "," << c;
-        f << "\n" << std::setprecision(9);
-        for (int k = 0; k < spectra[0].frequency_hz.size(); ++k) {
-            f << spectra[0].frequency_hz[k];
-            for (const AmplitudeSpectrum& sp : spectra) f << "," << sp.amplitude[k];
-            f << "\n";
-        }
-    });
+    for (size_t a = 0; a < runs.size(); ++a) writeRunOutputs(runs[a], c.histories[a], dir + "/" + runs[a].solver);
+    writeFileAtomically(dir + "/spectrum_" + s.output.findSpectrumPoint() + ".csv", "the acceleration spectra",
+                        [&](std::ostream& f) {
+                            f << "frequency_hz";
+                            for (const std::string& col : c.spectrum_columns) f << "," << col;
+                            f << "\n" << std::setprecision(9);
+                            for (int k = 0; k < c.spectra[0].frequency_hz.size(); ++k) {
+                                f << c.spectra[0].frequency_hz[k];
+                                for (const AmplitudeSpectrum& sp : c.spectra) f << "," << sp.amplitude[k];
+                                f << "\n";
+                            }
+                        });
     writeFileAtomically(dir + "/compare.json", "the comparison",
-                        [&](std::ostream& f) { f << j.dump(2) << "\n"; });
+                        [&](std::ostream& f) { f << c.json.dump(2) << "\n"; });
 }
 
 }  // namespace tb

@@ -62,7 +62,9 @@ nlohmann::json summariseRun(const Results& r, const BridgeHistories& h) {
     if (r.solver == "staggered")
         j["iterations"] = {{"mean_per_step", r.steps ? double(r.iterations) / r.steps : 0.0},
                            {"max_per_step", r.max_step_iterations},
-                           {"unconverged_steps", r.unconverged_steps}};
+                           {"unconverged_steps", r.unconverged_steps},
+                           {"first_unconverged_time_s", r.unconverged_steps ? nlohmann::json(r.first_unconverged_time_s)
+                                                                            : nlohmann::json(nullptr)}};
     return j;
 }
 
@@ -86,8 +88,11 @@ void writeCsv(const std::string& path, const std::string& what, const Eigen::Vec
 
 void writeRunOutputs(const Results& r, const ModalBridge& b, const Scenario& sc,
                      const std::string& dir) {
+    writeRunOutputs(r, calcBridgeHistories(r, b, sc), dir);
+}
+
+void writeRunOutputs(const Results& r, const BridgeHistories& h, const std::string& dir) {
     std::filesystem::create_directories(dir);
-    const BridgeHistories h = calcBridgeHistories(r, b, sc);
     std::vector<Series> bridge, records;
     for (const BridgeHistories::Point& p : h.points) {
         bridge.push_back({p.name + "_displacement_m", p.displacement});

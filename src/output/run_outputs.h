@@ -41,5 +41,7 @@ nlohmann::json summariseRun(const Results& r, const BridgeHistories& h);
 // Every file is written whole or not at all.
 void writeRunOutputs(const Results& r, const ModalBridge& bridge, const Scenario& s,
                      const std::string& dir);
+// The same from histories already made.
+void writeRunOutputs(const Results& r, const BridgeHistories& h, const std::string& dir);
 
 }  // namespace tb

@@ -3,12 +3,14 @@
 #include <unsupported/Eigen/FFT>
 
 #include <complex>
+#include <stdexcept>
 #include <vector>
 
 namespace tb {
 
 AmplitudeSpectrum calcAmplitudeSpectrum(const Eigen::VectorXd& record, double sample_rate_hz) {
     const int n = record.size();
+    if (n == 0) throw std::invalid_argument("the amplitude spectrum of an empty record");
     std::vector<double> x(record.data(), record.data() + n);
     std::vector<std::complex<double>> X;
     Eigen::FFT<double> fft;

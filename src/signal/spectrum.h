@@ -13,6 +13,7 @@ struct AmplitudeSpectrum {
     Eigen::VectorXd amplitude;     // in the record's unit
 };
 
+// std::invalid_argument for an empty record.
 AmplitudeSpectrum calcAmplitudeSpectrum(const Eigen::VectorXd& record, double sample_rate_hz);
 
 }  // namespace tb

@@ -1,5 +1,7 @@
 #include "solvers/monolithic_solver.h"
 
+#include "coupling/train_on_bridge.h"
+
 #include <chrono>
 #include <cmath>
 #include <memory>

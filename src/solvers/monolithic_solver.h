@@ -5,7 +5,6 @@
 #pragma once
 
 #include "bridge/modal_bridge.h"
-#include "coupling/train_on_bridge.h"
 #include "solvers/results.h"
 #include "solvers/run_settings.h"
 #include "vehicle/consist.h"

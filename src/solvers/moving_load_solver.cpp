@@ -3,6 +3,8 @@
 #include "coupling/rail_shapes.h"
 #include "coupling/train_wheels.h"
 
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include <chrono>
 #include <cmath>
 
@@ -10,34 +12,29 @@ namespace tb {
 namespace {
 
 // q'' + 2 zeta omega q' + omega^2 q = p(t), p linear over a step of length h:
-// the exact solution is a particular part (linear in t) plus the free decay
-// of what remains, all per mode (0 <= zeta < 1, omega > 0). It is linear in
-// (q0, q0', p0, p1), so the step is eight coefficients per mode, found by
-// applying the closed form to each unit input.
+// with the load and its (constant) rate as two more states, the system is
+// linear and autonomous, so one step is exp(A h) exactly. Its first two rows
+// give eight coefficients per mode, d(q1, qdot1) / d(q0, qdot0, p0, p1),
+// computed once (Eigen's matrix exponential: Pade with scaling and squaring,
+// accurate down to the smallest steps, where a closed form cancels digits).
 class ExactModalStep {
 public:
     ExactModalStep(const ModalBridge& b, double h) {
-        const Eigen::ArrayXd omega = 2 * M_PI * b.frequency_hz.array();
-        const Eigen::ArrayXd zw = b.damping_ratio.array() * omega;
-        const Eigen::ArrayXd wd = omega * (1 - b.damping_ratio.array().square()).sqrt();
-        const Eigen::ArrayXd e = (-zw * h).exp(), c = (wd * h).cos(), s = (wd * h).sin();
-        const Eigen::ArrayXd w2 = omega.square();
+        const Eigen::VectorXd omega = b.calcAngularFrequencies(), c = b.calcModalDamping();
         const int n = omega.size();
-        auto solve = [&](const Eigen::ArrayXd& q0, const Eigen::ArrayXd& v0, const Eigen::ArrayXd& p0,
-                         const Eigen::ArrayXd& p1, Eigen::ArrayXd& q1, Eigen::ArrayXd& v1) {
-            const Eigen::ArrayXd slope = (p1 - p0) / h;
-            const Eigen::ArrayXd c1 = slope / w2;  // particular part c0 + c1 t
-            const Eigen::ArrayXd c0 = p0 / w2 - 2 * zw * slope / (w2 * w2);
-            const Eigen::ArrayXd A = q0 - c0;      // free part e^(-zeta omega t) (A cos + B sin)
-            const Eigen::ArrayXd B = (v0 - c1 + zw * A) / wd;
-            q1 = e * (A * c + B * s) + c0 + c1 * h;
-            v1 = e * ((wd * B - zw * A) * c - (wd * A + zw * B) * s) + c1;
-        };
-        const Eigen::ArrayXd one = Eigen::ArrayXd::Ones(n), zero = Eigen::ArrayXd::Zero(n);
-        solve(one, zero, zero, zero, qq_, vq_);
-        solve(zero, one, zero, zero, qv_, vv_);
-        solve(zero, zero, one, zero, qp0_, vp0_);
-        solve(zero, zero, zero, one, qp1_, vp1_);
+        for (Eigen::ArrayXd* a : {&qq_, &qv_, &qp0_, &qp1_, &vq_, &vv_, &vp0_, &vp1_}) a->resize(n);
+        for (int i = 0; i < n; ++i) {
+            Eigen::Matrix4d A = Eigen::Matrix4d::Zero();  // state (q, qdot, p, pdot)
+            A(0, 1) = 1;
+            A(1, 0) = -omega[i] * omega[i];
+            A(1, 1) = -c[i];
+            A(1, 2) = 1;
+            A(2, 3) = 1;
+            const Eigen::Matrix4d E = (A * h).exp();
+            // pdot = (p1 - p0) / h
+            qq_[i] = E(0, 0), qv_[i] = E(0, 1), qp0_[i] = E(0, 2) - E(0, 3) / h, qp1_[i] = E(0, 3) / h;
+            vq_[i] = E(1, 0), vv_[i] = E(1, 1), vp0_[i] = E(1, 2) - E(1, 3) / h, vp1_[i] = E(1, 3) / h;
+        }
     }
     // Advances (q, qdot) over one step with the load going from p0 to p1.
     void advance(Eigen::ArrayXd& q, Eigen::ArrayXd& qdot, const Eigen::ArrayXd& p0,
@@ -53,7 +50,7 @@ private:
 
 }  // namespace
 
-Results runMovingLoads(const ModalBridge& bridge, const std::vector<MovingLoad>& loads,
+Results calcMovingLoadResponse(const ModalBridge& bridge, const std::vector<MovingLoad>& loads,
                        const RunSettings& settings, double t_end) {
     const auto start = std::chrono::steady_clock::now();
     const int substeps = calcStepsPerSample(settings.moving_load.step_s, settings.output_rate_hz,
@@ -63,8 +60,8 @@ Results runMovingLoads(const ModalBridge& bridge, const std::vector<MovingLoad>&
     const RailShapes rail(bridge);
     const double speed = settings.placement.speed_m_s, x0 = settings.placement.front_x0_m;
     const int n = bridge.getModeCount(), samples = calcSampleCount(settings, t_end);
-    const Eigen::ArrayXd omega2 = (2 * M_PI * bridge.frequency_hz.array()).square();
-    const Eigen::ArrayXd two_zeta_omega = 4 * M_PI * bridge.damping_ratio.array() * bridge.frequency_hz.array();
+    const Eigen::ArrayXd omega2 = bridge.calcAngularFrequencies().array().square();
+    const Eigen::ArrayXd two_zeta_omega = bridge.calcModalDamping().array();
 
     auto calcModalForce = [&](double t) {
         Eigen::VectorXd p = Eigen::VectorXd::Zero(n);
@@ -72,7 +69,7 @@ Results runMovingLoads(const ModalBridge& bridge, const std::vector<MovingLoad>&
             rail.addLoad(rail.findPoint(l.rail_line, x0 + speed * t + l.x_ref_m), 0, -l.load_N, p);
         return Eigen::ArrayXd(p);
     };
-    Results r = allocateResults("moving-load", speed, samples, n, 0, loads.size());
+    Results r = allocateResults("moving-load", speed, samples, n, 0, 0);
     Eigen::ArrayXd q = Eigen::ArrayXd::Zero(n), qdot = q, p = calcModalForce(0);
     // Samples gathered a block at a time and written to the (samples x modes)
     // histories as blocks: a row at a time would touch a cache line per mode.
@@ -100,18 +97,17 @@ Results runMovingLoads(const ModalBridge& bridge, const std::vector<MovingLoad>&
 
 Results runMovingLoad(const Train& train, const ModalBridge& bridge, const RunSettings& settings) {
     const auto start = std::chrono::steady_clock::now();
-    const TrainLayout layout = layTrain(train, bridge, settings.placement.track);
+    const TrainLayout layout = calcTrainLayout(train, bridge, settings.placement.track);
     std::vector<MovingLoad> loads;
     for (const TrainWheel& w : layout.wheels) loads.push_back({w.rail_line, w.x_ref_m, w.static_load_N});
-    Results r = runMovingLoads(bridge, loads, settings,
+    Results r = calcMovingLoadResponse(bridge, loads, settings,
                                calcEndTime(settings, layout.last_axle_m, bridge.length_m));
-    r.wheel_lateral_N.setZero();
-    for (size_t w = 0; w < loads.size(); ++w) {
-        r.wheel_normal_N.col(w).setConstant(loads[w].load_N);
-        r.wheel_static_N.push_back(loads[w].load_N);
-        r.wheel_names.push_back(layout.wheels[w].name);
-        r.wheel_vehicle.push_back(layout.wheels[w].vehicle);
-    }
+    // The wheels carry their static loads throughout.
+    const int samples = r.time_s.size(), wheels = loads.size();
+    r.wheel_normal_N.resize(samples, wheels);
+    for (int w = 0; w < wheels; ++w) r.wheel_normal_N.col(w).setConstant(loads[w].load_N);
+    r.wheel_lateral_N.setZero(samples, wheels);
+    describeWheels(layout, r);
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
 }

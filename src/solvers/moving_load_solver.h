@@ -22,8 +22,9 @@ struct MovingLoad {
 };
 
 // Loads on the bridge from t = 0, the leading one at front_x0 + v t; samples
-// at the output rate until the end time. Results carry q and qddot only.
-Results runMovingLoads(const ModalBridge& bridge, const std::vector<MovingLoad>& loads,
+// at the output rate until the end time. Results carry q and qddot only (no
+// wheels, no vehicles).
+Results calcMovingLoadResponse(const ModalBridge& bridge, const std::vector<MovingLoad>& loads,
                        const RunSettings& settings, double t_end);
 
 // The train's static wheel loads (coupling/train_wheels.h) as moving loads.

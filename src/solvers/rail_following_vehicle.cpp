@@ -1,5 +1,7 @@
 #include "solvers/rail_following_vehicle.h"
 
+#include "io/input_error.h"
+
 #include <Eigen/QR>
 
 namespace tb {
@@ -15,7 +17,7 @@ void scatter(const Eigen::VectorXd& values, const std::vector<int>& idx, Eigen::
     for (size_t i = 0; i < idx.size(); ++i) x[idx[i]] = values[i];
 }
 
-std::vector<int> findAll(int n) {
+std::vector<int> makeIndexRange(int n) {
     std::vector<int> all(n);
     for (int i = 0; i < n; ++i) all[i] = i;
     return all;
@@ -29,7 +31,7 @@ RailFollowingVehicle::RailFollowingVehicle(const VehicleSpec& spec, const Linear
                                            const Newmark& scheme)
     : scheme_(scheme), wheel_count_(wheelsets.size()), free_(model.free), held_(model.held) {
     const int n = model.dofs.size();
-    const std::vector<int> all = findAll(n);
+    const std::vector<int> all = makeIndexRange(n);
     // Contact Jacobian: rail-level contact points' (z, y) per held coordinate.
     Eigen::MatrixXd contact(2 * wheel_count_, held_.size());
     for (int j = 0; j < wheel_count_; ++j) {
@@ -41,7 +43,19 @@ RailFollowingVehicle::RailFollowingVehicle(const VehicleSpec& spec, const Linear
             contact(2 * j + 1, h) = J(1, held_[h]);
         }
     }
-    fit_ = contact.completeOrthogonalDecomposition().pseudoInverse();
+    // Every wheelset coordinate must move a contact point, or the rail could not hold it.
+    for (size_t h = 0; h < held_.size(); ++h)
+        if (contact.col(h).isZero(0)) {
+            const Dof d = model.dofs[held_[h]];
+            throw InputError(spec.file, 0, "wheelset '" + spec.bodies[d.body].name + "', coordinate " +
+                                               getAxisName(d.axis) +
+                                               ": the rail cannot hold it (the staggered solver keeps "
+                                               "wheelsets on the rail through y, z and rx only)");
+        }
+    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> fit(contact);
+    if (fit.rank() < static_cast<int>(held_.size()))
+        throw InputError(spec.file, 0, "the wheelsets' coordinates are not independent at the rails");
+    fit_ = fit.pseudoInverse();
 
     M_ff_ = selectBlock(model.M, free_, free_);
     C_ff_ = selectBlock(model.C, free_, free_);
@@ -54,10 +68,8 @@ RailFollowingVehicle::RailFollowingVehicle(const VehicleSpec& spec, const Linear
     K_h_ = selectBlock(model.K, held_, all);
     effective_mass_.compute(M_ff_ + scheme_.getVelocityGain() * C_ff_ + scheme_.getDisplacementGain() * K_ff_);
 
-    int heaviest = 0;
-    for (int b = 1; b < static_cast<int>(spec.bodies.size()); ++b)
-        if (spec.bodies[b].mass_kg > spec.bodies[heaviest].mass_kg) heaviest = b;
-    carbody_jacobian_ = calcPointJacobian(spec, model, heaviest, spec.bodies[heaviest].com_m);
+    const int car_body = spec.findCarBody();
+    carbody_jacobian_ = calcPointJacobian(spec, model, car_body, spec.bodies[car_body].com_m);
 
     u_ = v_ = a_ = Eigen::VectorXd::Zero(n);
     trial_u_ = trial_v_ = trial_a_ = u_;

@@ -1,5 +1,7 @@
 #include "solvers/results.h"
 
+#include "coupling/train_wheels.h"
+
 #ifdef __linux__
 #include <sys/mman.h>
 
@@ -38,11 +40,19 @@ Results allocateResults(const std::string& solver, double speed_m_s, int samples
     r.qddot.resize(samples, modes);
     adviseHugePages(r.q);
     adviseHugePages(r.qddot);
-    r.carbody_vertical_mps2.resize(samples, vehicles);
-    r.carbody_lateral_mps2.resize(samples, vehicles);
-    r.wheel_normal_N.resize(samples, wheels);
-    r.wheel_lateral_N.resize(samples, wheels);
+    r.carbody_vertical_mps2.setZero(samples, vehicles);
+    r.carbody_lateral_mps2.setZero(samples, vehicles);
+    r.wheel_normal_N.setZero(samples, wheels);
+    r.wheel_lateral_N.setZero(samples, wheels);
     return r;
+}
+
+void describeWheels(const TrainLayout& layout, Results& r) {
+    for (const TrainWheel& w : layout.wheels) {
+        r.wheel_vehicle.push_back(w.vehicle);
+        r.wheel_names.push_back(w.name);
+        r.wheel_static_N.push_back(w.static_load_N);
+    }
 }
 
 }  // namespace tb

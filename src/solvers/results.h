@@ -31,11 +31,17 @@ struct Results {
     // step, and the steps that reached the iteration limit unconverged.
     long iterations = 0, unconverged_steps = 0;
     int max_step_iterations = 0;
+    double first_unconverged_time_s = -1;   // < 0: none
 };
 
+struct TrainLayout;
+
 // Results with every history sized (samples x modes, vehicles, wheels) for
-// a solver to fill in.
+// a solver to fill in: the modal histories left for it to write, the others zero.
 Results allocateResults(const std::string& solver, double speed_m_s, int samples, int modes,
                         int vehicles, int wheels);
+
+// The wheels' names, vehicles and static loads from the train's layout.
+void describeWheels(const TrainLayout& layout, Results& r);
 
 }  // namespace tb

@@ -3,7 +3,7 @@
 // vibration is recorded and how often the outputs are sampled.
 #pragma once
 
-#include "coupling/train_on_bridge.h"
+#include "coupling/coupling_settings.h"
 
 #include <stdexcept>
 #include <string>

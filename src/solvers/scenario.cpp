@@ -106,7 +106,7 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
         s.solver = *n->value<std::string>();  // solver = "staggered": the name alone
         checkSolverName(n);
     } else if (const toml::table* t = root["solver"].as_table()) {
-        r.checkKeys(*t, {"name", "integrator", "accuracy", "max_step_s", "fixed_step_s", "output_rate_hz"}, "[solver]");
+        r.checkKeys(*t, {"name", "integrator", "accuracy", "max_step_s", "fixed_step_s"}, "[solver]");
         s.solver = r.get<std::string>(*t, "name", "monolithic", "[solver]");
         checkSolverName(t->get("name"));
         IntegratorSettings& i = s.run.integrator;
@@ -119,7 +119,6 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
         }
         if (t->get("max_step_s")) i.max_step_s = r.requirePositive(*t, "max_step_s", "[solver]");
         if (t->get("fixed_step_s")) i.fixed_step_s = r.requirePositive(*t, "fixed_step_s", "[solver]", true);
-        if (t->get("output_rate_hz")) s.run.output_rate_hz = r.requirePositive(*t, "output_rate_hz", "[solver]");
         checkStep(*t, "max_step_s", "[solver]", i.max_step_s);
         checkStep(*t, "fixed_step_s", "[solver]", i.fixed_step_s);
     } else if (root.get("solver")) {
@@ -147,22 +146,10 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
     } else if (root.get("moving_load")) {
         r.fail(root.get("moving_load"), "moving_load: expected a table [moving_load]");
     }
-    // Fixed steps must land on the output samples.
-    auto checkDivides = [&](const char* table, double step) {
-        if (step <= 0) return;
-        try {
-            calcStepsPerSample(step, s.run.output_rate_hz, step);
-        } catch (const std::invalid_argument& e) {
-            r.fail(root[table]["step_s"].node() ? root[table]["step_s"].node() : &root,
-                   std::string("[") + table + "] step_s: " + e.what());
-        }
-    };
-    checkDivides("staggered", s.run.staggered.step_s);
-    checkDivides("moving_load", s.run.moving_load.step_s);
-
     OutputSettings& o = s.output;
     if (const toml::table* t = root["output"].as_table()) {
-        r.checkKeys(*t, {"lowpass_hz", "points", "strains", "studs", "spectrum_point"}, "[output]");
+        r.checkKeys(*t, {"rate_hz", "lowpass_hz", "points", "strains", "studs", "spectrum_point"}, "[output]");
+        if (t->get("rate_hz")) s.run.output_rate_hz = r.requirePositive(*t, "rate_hz", "[output]");
         o.lowpass_hz = r.get<double>(*t, "lowpass_hz", o.lowpass_hz, "[output]");
         if (o.lowpass_hz <= 0) r.fail(t->get("lowpass_hz"), "[output] lowpass_hz must be > 0");
         o.points = getStrings(r, *t, "points", o.points, "[output]");
@@ -178,7 +165,20 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
         r.fail(root.get("output"), "output: expected a table [output]");
     }
     if (2 * o.lowpass_hz > s.run.output_rate_hz)
-        r.fail(root.get("output"), "[output] lowpass_hz must be below half of [solver] output_rate_hz");
+        r.fail(root.get("output"), "[output] lowpass_hz must be below half of [output] rate_hz");
+    // Fixed steps must land on the output samples.
+    auto checkDivides = [&](const char* table, double step) {
+        if (step <= 0) return;
+        try {
+            calcStepsPerSample(step, s.run.output_rate_hz, step);
+        } catch (const std::invalid_argument& e) {
+            r.fail(root[table]["step_s"].node() ? root[table]["step_s"].node() : &root,
+                   std::string("[") + table + "] step_s: " + e.what());
+        }
+    };
+    checkDivides("staggered", s.run.staggered.step_s);
+    checkDivides("moving_load", s.run.moving_load.step_s);
+
     return s;
 }
 

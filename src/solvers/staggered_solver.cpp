@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace tb {
 namespace {
@@ -19,9 +20,8 @@ constexpr double kDefaultStep_s = 1e-3;
 class NewmarkModes {
 public:
     NewmarkModes(const ModalBridge& b, const Newmark& scheme) : scheme_(scheme) {
-        const Eigen::ArrayXd omega = 2 * M_PI * b.frequency_hz.array();
-        stiffness_ = omega.square();
-        damping_ = 2 * b.damping_ratio.array() * omega;
+        stiffness_ = b.calcAngularFrequencies().array().square();
+        damping_ = b.calcModalDamping().array();
         effective_mass_ = 1 + scheme.getVelocityGain() * damping_ + scheme.getDisplacementGain() * stiffness_;
         q_ = qdot_ = qddot_ = Eigen::VectorXd::Zero(b.getModeCount());
     }
@@ -66,9 +66,11 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
     const StaggeredSettings& st = settings.staggered;
     const int substeps = calcStepsPerSample(st.step_s, settings.output_rate_hz, kDefaultStep_s);
     const Newmark scheme{1 / settings.output_rate_hz / substeps};
-    const TrainLayout layout = layTrain(train, bridge, settings.placement.track);
-    const RailShapes rail(bridge);
     const double speed = settings.placement.speed_m_s, x0 = settings.placement.front_x0_m;
+    if (x0 > 0)  // at rest on the rigid approach, the start is an equilibrium (zero accelerations)
+        throw std::invalid_argument("the staggered solver starts the train before the bridge (front_x0_m <= 0)");
+    const TrainLayout layout = calcTrainLayout(train, bridge, settings.placement.track);
+    const RailShapes rail(bridge);
     const double t_end = calcEndTime(settings, layout.last_axle_m, bridge.length_m);
     const int samples = calcSampleCount(settings, t_end);
     const int n = bridge.getModeCount(), vehicle_count = train.vehicles.size();
@@ -90,11 +92,7 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
     NewmarkModes modes(bridge, scheme);
 
     Results r = allocateResults("staggered", speed, samples, n, vehicle_count, wheel_count);
-    for (const TrainWheel& w : layout.wheels) {
-        r.wheel_vehicle.push_back(w.vehicle);
-        r.wheel_names.push_back(w.name);
-        r.wheel_static_N.push_back(w.static_load_N);
-    }
+    describeWheels(layout, r);
     for (const TrainVehicle& v : train.vehicles) r.vehicle_type.push_back(train.types[v.type].name);
 
     std::vector<WheelRailMotion> motion(wheel_count);
@@ -115,9 +113,11 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
             for (RailFollowingVehicle& veh : vehicles) veh.beginStep();
             const Eigen::VectorXd& qp = modes.getPredictedQ();
             const Eigen::VectorXd& qdp = modes.getPredictedQdot();
+            bool coupled = false;  // a wheel on the bridge
             for (int w = 0; w < wheel_count; ++w) {
                 WheelRailMotion& m = motion[w];
                 m.point = rail.findPoint(layout.wheels[w].rail_line, x0 + speed * t + layout.wheels[w].x_ref_m);
+                coupled = coupled || m.point.inverse_length_1_m > 0;
                 const double zs = rail.calcVerticalSlope(m.point, qp), ys = rail.calcLateralSlope(m.point, qp);
                 const double zsv = rail.calcVerticalSlope(m.point, qdp), ysv = rail.calcLateralSlope(m.point, qdp);
                 m.z_u = rail.calcVertical(m.point, qp);
@@ -158,7 +158,10 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
                     }
                 const Eigen::VectorXd next = modes.solve(modal_force);
                 const double size = next.norm(), change = (next - qddot).norm();
-                converged = change <= st.tolerance * size && vehicle_change <= st.tolerance;
+                // Uncoupled (no wheel on the bridge), one pass is exact. Converged,
+                // the vehicles and wheel forces kept are those of the last pass,
+                // driven by the bridge's previous iterate: within the tolerance.
+                converged = !coupled || (change <= st.tolerance * size && vehicle_change <= st.tolerance);
                 qddot = next;
             }
             modes.acceptStep(qddot);
@@ -166,7 +169,7 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
             ++r.steps;
             r.iterations += iteration;
             r.max_step_iterations = std::max(r.max_step_iterations, iteration);
-            if (!converged) ++r.unconverged_steps;
+            if (!converged && r.unconverged_steps++ == 0) r.first_unconverged_time_s = t;
         }
         if (!modes.getQ().allFinite() || !modes.getQddot().allFinite()) {
             std::ostringstream m;

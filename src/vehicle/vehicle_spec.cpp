@@ -20,6 +20,13 @@ double VehicleSpec::calcTotalMass() const {
     return m;
 }
 
+int VehicleSpec::findCarBody() const {
+    int heaviest = 0;
+    for (int b = 1; b < static_cast<int>(bodies.size()); ++b)
+        if (bodies[b].mass_kg > bodies[heaviest].mass_kg) heaviest = b;
+    return heaviest;
+}
+
 std::vector<int> VehicleSpec::findWheelsets() const {
     std::vector<int> w;
     for (int i = 0; i < static_cast<int>(bodies.size()); ++i)

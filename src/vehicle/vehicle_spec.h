@@ -56,6 +56,8 @@ struct VehicleSpec {
     double calcTotalMass() const;
     // Indices of the wheelsets, in the order they appear in the file.
     std::vector<int> findWheelsets() const;
+    // The body that carries the passengers: the heaviest.
+    int findCarBody() const;
 };
 
 }  // namespace tb

@@ -94,7 +94,7 @@ TEST(Cli, UsageErrorsExitTwoAndHelpZero) {
     EXPECT_EQ(run("").exit_code, 2);
     EXPECT_EQ(run("no-such-command").exit_code, 2);
     EXPECT_EQ(run("vehicle-modes").exit_code, 2);
-    for (const char* c : {"", "run ", "compare ", "vehicle-modes ", "train-info ", "bridge-modes ", "oma ",
+    for (const char* c : {"", "run ", "compare ", "sweep ", "vehicle-modes ", "train-info ", "bridge-modes ", "oma ",
                           "ambient "})
         EXPECT_EQ(run(std::string(c) + "--help").exit_code, 0) << c;
 }
@@ -287,7 +287,7 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
         {"huge_step", "max_step_s = 1e-3", "max_step_s = 0.5", ":16: [solver] max_step_s: a step above 0.1 s"},
         {"bad_accuracy", "accuracy = 1e-6", "accuracy = 2", ":15: [solver] accuracy must be below 1"},
         {"unknown_point", "[\"midspan\"]", "[\"quarter\"]", ":20: [output] points: the bridge"},
-        {"lowpass_above_nyquist", "strains = []", "strains = []\nlowpass_hz = 600", "half of [solver] output_rate_hz"},
+        {"lowpass_above_nyquist", "strains = []", "strains = []\nlowpass_hz = 600", "half of [output] rate_hz"},
         {"unknown_solver_key", "[solver]", "[solver]\nintegrater = 1", "unknown key 'integrater' in [solver]"},
         {"damping_list_too_short", "", "damping_ratio = [0.02, 0.03]", ":1: damping_ratio: 2 ratios for modes = 10"},
         {"no_such_track", "track = 1", "track = 2", ":6: track = 2: the bridge"},
@@ -343,7 +343,7 @@ TEST(Cli, RunTakesEachSolver) {
     }
     // The name in the scenario as a plain key, in place of the [solver] table.
     const std::string path = writeScenario(
-        "named", "[solver]\nintegrator = \"rk-merson\"\naccuracy = 1e-6\nmax_step_s = 1e-3\noutput_rate_hz = 1000\n", "");
+        "named", "[solver]\nintegrator = \"rk-merson\"\naccuracy = 1e-6\nmax_step_s = 1e-3\n", "");
     std::ifstream in(path);
     const std::string text((std::istreambuf_iterator<char>(in)), {});
     std::ofstream(path) << "solver = \"staggered\"\n" << text;
@@ -351,6 +351,33 @@ TEST(Cli, RunTakesEachSolver) {
     ASSERT_EQ(run("run " + path + " -o " + dir).exit_code, 0);
     std::ifstream summary(dir + "/summary.json");
     EXPECT_EQ(nlohmann::json::parse(summary)["solver"], "staggered");
+}
+
+TEST(Cli, SweepFindsTheResonanceOfEquallySpacedCars) {
+    // Ten cars 24 m apart on Yang & Yau's undamped beam: resonant at l0 f1 = 413 km/h.
+    const std::string scenario = writeScenario("sweep", "quarter_car_train.toml", "quarter_car_ten_train.toml");
+    const std::string dir = ::testing::TempDir() + "/tb_sweep";
+    const Result r = run("sweep " + scenario + " --solver moving-load --from-kmh 370 --to-kmh 455 --step-kmh 5 -o " + dir);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    std::ifstream in(dir + "/sweep.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["solver"], "moving-load");
+    ASSERT_EQ(j["speeds_kmh"].size(), 18u);
+    EXPECT_EQ(j["points"]["midspan"]["max_abs_displacement_m"].size(), 18u);
+    EXPECT_NEAR(j["regular_spacing_m"].get<double>(), 24, 1e-9);
+    const double v_critical = 24 * 4.7779 * 3.6;
+    EXPECT_NEAR(j["resonance"]["speed_kmh"].get<double>(), v_critical, 5.0);
+    EXPECT_FALSE(j["resonance"]["at_range_end"].get<bool>());
+    ASSERT_FALSE(j["critical_speeds"].empty());
+    EXPECT_EQ(j["critical_speeds"][0]["mode"], 1);
+    EXPECT_NEAR(j["critical_speeds"][0]["speed_kmh"].get<double>(), v_critical, 0.5);
+    std::ifstream csv(dir + "/sweep.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("speed_kmh,midspan_max_abs_acceleration_filtered_mps2,", 0), 0u) << header;
+    EXPECT_EQ(run("sweep " + scenario + " --from-kmh 300 --to-kmh 200 -o " + dir + "_bad").exit_code, 2);
+    EXPECT_EQ(run("sweep " + scenario + " --step-kmh 0 -o " + dir + "_bad").exit_code, 2);
+    EXPECT_FALSE(std::ifstream(dir + "_bad/sweep.json").good());
 }
 
 TEST(Cli, CompareWritesTheThreeSolversAndTheirDifferences) {

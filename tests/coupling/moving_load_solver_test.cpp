@@ -26,7 +26,7 @@ void expectFryba(double alpha) {
     const double v_critical = 2 * beam.frequency_hz[0] * kL;  // Omega_1 = omega_1
     const double v = alpha * v_critical;
     const double rate = 400 * v / kL;  // 400 samples over the crossing
-    const Results r = runMovingLoads(beam, {{0, 0.0, kP}}, makeSettings(v, rate), kL / v);
+    const Results r = calcMovingLoadResponse(beam, {{0, 0.0, kP}}, makeSettings(v, rate), kL / v);
     const Eigen::VectorXd w = r.q * beam.findOutput("midspan").row.transpose();
     double peak = 0, peak_ref = 0, worst = 0;
     for (int k = 0; k < w.size(); ++k) {
@@ -54,7 +54,7 @@ TEST(MovingLoad, ExactStepReproducesTheStepResponse) {
     // The load sits still at midspan from the first sample (speed ~ 0).
     RunSettings s = makeSettings(1e-12, 50);
     s.placement.front_x0_m = kL / 2;
-    const Results r = runMovingLoads(beam, {{0, 0.0, kP}}, s, 2.0);
+    const Results r = calcMovingLoadResponse(beam, {{0, 0.0, kP}}, s, 2.0);
     const double p = -kP * phi(1, kL / 2);
     double worst = 0;
     for (int k = 0; k < r.time_s.size(); ++k) {
@@ -77,7 +77,7 @@ TEST(MovingLoad, TrainOfEquallySpacedLoadsResonatesAtL0FOverI) {
     auto peakAt = [&](double v) {
         RunSettings s = makeSettings(v, 500);
         s.free_vibration_s = 0;
-        const Results r = runMovingLoads(beam, loads, s, (kL + 19 * l0) / v);
+        const Results r = calcMovingLoadResponse(beam, loads, s, (kL + 19 * l0) / v);
         return (r.q * beam.findOutput("midspan").row.transpose()).cwiseAbs().maxCoeff();
     };
     for (int i : {1, 2}) {

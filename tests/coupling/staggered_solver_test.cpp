@@ -95,6 +95,9 @@ TEST(StaggeredSolver, ConvergesToItsToleranceAndSaysWhenItCannot) {
     const Results c = runStaggered(train, beam, capped);
     EXPECT_GT(c.unconverged_steps, c.steps / 2);
     EXPECT_EQ(c.max_step_iterations, 1);
+    EXPECT_GT(c.first_unconverged_time_s, 0);  // the first step on the beam
+    EXPECT_LT(c.first_unconverged_time_s, 0.01);
+    EXPECT_LT(a.first_unconverged_time_s, 0);
 }
 
 }  // namespace

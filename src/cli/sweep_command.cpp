@@ -1,0 +1,76 @@
+#include "cli/commands.h"
+
+#include "output/run_outputs.h"
+#include "output/sweep_outputs.h"
+#include "solvers/critical_speed.h"
+#include "solvers/run_solver.h"
+#include "solvers/scenario.h"
+#include "vehicle/consist.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace tb::cli {
+namespace {
+
+struct Options {
+    std::string scenario, output_dir = "out/sweep", solver;
+    double from_kmh = 250, to_kmh = 400, step_kmh = 5;  // the study's Fig. 21
+};
+
+void sweep(const Options& o) {
+    Scenario s = o.scenario.empty() ? readDefaultScenario() : readScenario(o.scenario);
+    if (!o.solver.empty()) s.solver = o.solver;
+    if (o.to_kmh < o.from_kmh) {
+        std::cerr << "error: --to-kmh " << o.to_kmh << " is below --from-kmh " << o.from_kmh << "\n";
+        throw CommandFailed{2};
+    }
+    const int count = static_cast<int>(std::floor((o.to_kmh - o.from_kmh) / o.step_kmh + 1e-9)) + 1;
+    if (count > 1000) {
+        std::cerr << "error: " << count << " speeds from --from-kmh, --to-kmh and --step-kmh; at most 1000\n";
+        throw CommandFailed{2};
+    }
+    const Train train = readTrain(s.train_file);
+    const ModalBridge bridge = loadScenarioBridge(s);
+    std::cerr << "trainbridge sweep: " << s.file << "\n  " << train.name << " over " << s.bridge_file
+              << ", " << s.solver << " solver, " << count << " speeds from " << o.from_kmh << " to "
+              << o.from_kmh + (count - 1) * o.step_kmh << " km/h\n";
+    std::vector<nlohmann::json> summaries;
+    for (int k = 0; k < count; ++k) {
+        s.speed_kmh = o.from_kmh + k * o.step_kmh;
+        s.run.placement.speed_m_s = s.speed_kmh / 3.6;
+        const Results r = runScenarioSolver(s, s.solver, train, bridge, "sweep");
+        summaries.push_back(summariseRun(r, calcBridgeHistories(r, bridge, s)));
+        const std::string& point = s.output.points.front();
+        std::fprintf(stderr, "\r  %6.1f km/h: %s %.4g mm (%.2f s)\n", s.speed_kmh, point.c_str(),
+                     1e3 * summaries.back()["points"][point]["max_abs_displacement_m"].get<double>(),
+                     r.wall_time_s);
+    }
+    const double l0 = findRegularSpacing(train);
+    const nlohmann::json j = summariseSweep(
+        summaries, s.output.points.front(), bridge, l0,
+        findCriticalSpeeds(l0, bridge, o.from_kmh / 3.6, (o.from_kmh + (count - 1) * o.step_kmh) / 3.6));
+    writeSweepOutputs(j, o.output_dir);
+    std::cerr << "  largest " << j["resonance"]["point"].get<std::string>() << " displacement at "
+              << j["resonance"]["speed_kmh"].get<double>() << " km/h; results in " << o.output_dir
+              << "/sweep.json\n";
+}
+
+}  // namespace
+
+void addSweepCommand(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand(
+        "sweep", "Run a scenario over a range of speeds: peak responses and the resonance speed (Fig. 21)");
+    auto o = std::make_shared<Options>();
+    cmd->add_option("scenario", o->scenario, "Scenario file (TOML); without one, the embedded default");
+    cmd->add_option("--from-kmh", o->from_kmh, "First speed (default 250)")->check(CLI::PositiveNumber);
+    cmd->add_option("--to-kmh", o->to_kmh, "Last speed (default 400)")->check(CLI::PositiveNumber);
+    cmd->add_option("--step-kmh", o->step_kmh, "Speed step (default 5)")->check(CLI::PositiveNumber);
+    cmd->add_option("--solver", o->solver, "monolithic, staggered or moving-load (default: the scenario's)")
+        ->check(CLI::IsMember(getSolverNames()));
+    cmd->add_option("-o,--output", o->output_dir, "Output directory (default out/sweep)");
+    cmd->callback([o] { sweep(*o); });
+}
+
+}  // namespace tb::cli

@@ -1,0 +1,22 @@
+// How a train is put on a bridge and how its wheels touch the rails: plain
+// settings, shared by the solvers (solvers/run_settings.h) without Simbody.
+#pragma once
+
+#include <string>
+
+namespace tb {
+
+struct ContactSettings {
+    std::string law = "hertz";     // "hertz": linearised at each wheel's static load; "linear"
+    double stiffness_N_m = 0;      // per wheel, for law = "linear"
+    double lateral_stiffness_N_m = 1e8;  // per wheel: the wheelset follows the rail laterally
+    double wheel_radius_m = 0;     // 0: the wheelset's centre height in its URDF
+};
+
+struct TrainPlacement {
+    int track = 1;                 // runs on rail lines trackN_left/right (or the bridge's single line)
+    double speed_m_s = 0;
+    double front_x0_m = 0;         // the leading axle's position at t = 0 (negative: before the bridge)
+};
+
+}  // namespace tb
