@@ -401,10 +401,10 @@ TEST(Cli, CompareWritesTheThreeSolversAndTheirDifferences) {
     EXPECT_TRUE(j["differences"]["moving-load_vs_monolithic"]["vehicles"].empty());
     const auto& sd = j["spectral_difference"];
     EXPECT_EQ(sd["point"], "midspan");
-    for (const char* pair : {"staggered_vs_monolithic", "moving-load_vs_monolithic", "moving-load_vs_staggered"}) {
-        EXPECT_GE(sd[pair]["peak_frequency_hz"].get<double>(), 0) << pair;
-        EXPECT_GE(sd[pair]["rms_ratio"].get<double>(), 0) << pair;
-    }
+    // What the moving load leaves out shows at the beam's first frequency
+    // (4.78 Hz), to the resolution of a 1.47 s record (0.68 Hz).
+    for (const char* pair : {"moving-load_vs_monolithic", "moving-load_vs_staggered"})
+        EXPECT_NEAR(sd[pair]["peak_frequency_hz"].get<double>(), 4.778, 0.7) << pair;
     // The interaction shows where the moving load differs: more than between the two interaction solvers.
     EXPECT_GT(sd["moving-load_vs_monolithic"]["rms_ratio"].get<double>(),
               sd["staggered_vs_monolithic"]["rms_ratio"].get<double>());

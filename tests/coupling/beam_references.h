@@ -82,13 +82,70 @@ inline Peaks integrateReference(double kc, double dt = 2e-5) {
     return p;
 }
 
-inline ModalBridge makeBeam(double damping = 0) {
+// The damped sprung mass on a heavy wheelset (damped_quarter_car.urdf:
+// body kMv on kKv and c, wheelset m_w) kept on the beam: the wheel moves as
+// the beam under it, z_w = sum phi_n(vt) q_n, with the velocity
+// phi q' + v phi_x q and the acceleration phi q'' + 2 v phi_x q' + v^2 phi_xx q
+// of the exact sine shapes. The contact force N, which the wheel's
+// acceleration and so the beam's make implicit, is solved at every stage.
+// RK4 on (q, q', y, y').
+inline Peaks integrateRailFollowingReference(double m_w, double c, double dt = 2e-5) {
+    const int n = kModes, size = 2 * n + 2;
+    auto rhs = [&](double t, const std::vector<double>& s) {
+        std::vector<double> d(size, 0);
+        const double x = kSpeed * t;
+        const bool on = x > 0 && x < kL;
+        double zw = 0, zw_dot = 0, r = 0, S = 0, phi_w2q = 0;
+        for (int i = 0; i < n && on; ++i) {
+            const double k = (i + 1) * M_PI / kL, a = std::sqrt(2 / (kMu * kL));
+            const double p = a * std::sin(k * x), px = a * k * std::cos(k * x), pxx = -k * k * p;
+            zw += p * s[i];
+            zw_dot += p * s[n + i] + kSpeed * px * s[i];
+            r += 2 * kSpeed * px * s[n + i] + kSpeed * kSpeed * pxx * s[i];
+            S += p * p;
+            phi_w2q += p * omega(i + 1) * omega(i + 1) * s[i];
+        }
+        const double y = s[2 * n], y_dot = s[2 * n + 1];
+        const double suspension = kKv * (zw - y) + c * (zw_dot - y_dot);  // up on the body
+        // N = (M + m_w) g + suspension + m_w zw'', zw'' = sum phi q'' + r, q'' = -phi N - omega^2 q.
+        const double N = on ? ((kMv + m_w) * kG + suspension + m_w * (r - phi_w2q)) / (1 + m_w * S) : 0;
+        for (int i = 0; i < n; ++i) {
+            d[i] = s[n + i];
+            d[n + i] = -omega(i + 1) * omega(i + 1) * s[i] - phi(i + 1, x) * N;
+        }
+        d[2 * n] = y_dot;
+        d[2 * n + 1] = suspension / kMv;
+        return d;
+    };
+    std::vector<double> s(size, 0);
+    Peaks p;
+    const int steps = static_cast<int>(std::round(kL / kSpeed / dt));
+    for (int k = 0; k < steps; ++k) {
+        const double t = k * dt;
+        auto add = [&](const std::vector<double>& a, const std::vector<double>& b, double h) {
+            std::vector<double> out(size);
+            for (int i = 0; i < size; ++i) out[i] = a[i] + h * b[i];
+            return out;
+        };
+        const auto k1 = rhs(t, s), k2 = rhs(t + dt / 2, add(s, k1, dt / 2)),
+                   k3 = rhs(t + dt / 2, add(s, k2, dt / 2)), k4 = rhs(t + dt, add(s, k3, dt));
+        for (int i = 0; i < size; ++i) s[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+        double w = 0;
+        for (int i = 0; i < n; ++i) w += phi(i + 1, kL / 2) * s[i];
+        p.midspan_m = std::max(p.midspan_m, std::abs(w));
+        p.body_mps2 = std::max(p.body_mps2, std::abs(rhs(t + dt, s)[2 * n + 1]));
+    }
+    return p;
+}
+
+inline ModalBridge makeBeam(double damping = 0, int rail_nodes = 201) {
     SimplySupportedSpans s;
     s.length_m = kL;
     s.EI_Nm2 = kEI;
     s.mass_per_length_kg_m = kMu;
     s.damping_ratio = damping;
     s.modes_per_span = kModes;
+    s.nodes_per_span = rail_nodes;
     return makeSimplySupportedBridge(s);
 }
 

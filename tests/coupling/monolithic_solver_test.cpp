@@ -45,6 +45,22 @@ TEST(MonolithicSolver, SprungMassOnBeamMatchesPerfectContactReference) {
     EXPECT_LT(ref.midspan_m / w_static, 1.2);
 }
 
+TEST(MonolithicSolver, DampedCarOnAHeavyWheelsetMatchesTheRailFollowingReference) {
+    // Hertz contact under a 1000 kg wheelset against the wheel kept on the
+    // beam (beam_references.h): the perfect-contact limit with the rail's
+    // velocity and the wheel's inertia in play. Rail nodes 3 cm apart: the
+    // slope of eq. (12) changes at every node, and passing them at v / dx
+    // near the wheelset's hop on its contact (240 Hz) drives it (with 0.125 m
+    // nodes, 222 Hz: +4% on the body through the damper; docs/coupling.md).
+    const ModalBridge beam = makeBeam(0, 801);
+    const Results r = runMonolithic(readTestTrain("damped_quarter_car_train.toml"), beam, makeSettings());
+    const Peaks ours = calcPeaks(r, beam), ref = integrateRailFollowingReference(1000, 50e3);
+    RecordProperty("midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
+    RecordProperty("body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
+    EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, 0.01) << ours.midspan_m << " vs " << ref.midspan_m;
+    EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, 0.01) << ours.body_mps2 << " vs " << ref.body_mps2;
+}
+
 TEST(MonolithicSolver, SoftContactSpringMatchesReferenceWithTheSameSpring) {
     // A contact soft enough to matter (2 x 2e6 N/m under a 5 kg wheelset):
     // the same physics integrated independently agrees to 0.5%.

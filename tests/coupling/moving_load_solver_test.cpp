@@ -37,8 +37,9 @@ void expectFryba(double alpha) {
     }
     ::testing::Test::RecordProperty("peak_ratio_alpha_" + std::to_string(alpha), std::to_string(peak / peak_ref));
     ::testing::Test::RecordProperty("worst_error_alpha_" + std::to_string(alpha), std::to_string(worst / peak_ref));
-    EXPECT_NEAR(peak / peak_ref, 1, 0.005) << "alpha " << alpha;
-    EXPECT_LT(worst / peak_ref, 0.005) << "alpha " << alpha;
+    // The acceptance is 0.5%; measured 0.01% (peak) and 0.02% (history).
+    EXPECT_NEAR(peak / peak_ref, 1, 0.001) << "alpha " << alpha;
+    EXPECT_LT(worst / peak_ref, 0.001) << "alpha " << alpha;
 }
 
 TEST(MovingLoad, MatchesFrybaBelowResonance) { expectFryba(0.2); }
@@ -63,6 +64,49 @@ TEST(MovingLoad, ExactStepReproducesTheStepResponse) {
         worst = std::max(worst, std::abs(r.q(k, 0) - ref) / std::abs(p / (w * w)));
     }
     EXPECT_LT(worst, 1e-9);
+}
+
+TEST(MovingLoad, ExactStepIsExactForARampOnADampedModeAtAnyStep) {
+    // One damped mode whose rail shape rises linearly from 0 to 1 over the
+    // line: a load crossing it at constant speed is a ramp, p = -P v t / L.
+    // Against RK4 at a 10 us step, at 20 ms and at 2 ms steps alike.
+    ModalBridge b;
+    b.name = "ramp";
+    b.length_m = 10;
+    b.frequency_hz = Eigen::VectorXd::Constant(1, 3.0);
+    b.damping_ratio = Eigen::VectorXd::Constant(1, 0.05);
+    RailLine line;
+    line.name = "track1";
+    line.x_m = {0, 10};
+    line.vertical_m = Eigen::MatrixXd(2, 1);
+    line.vertical_m << 0, 1;
+    line.lateral_m = Eigen::MatrixXd::Zero(2, 1);
+    b.rail_lines.push_back(line);
+    const double v = 5, w = 2 * M_PI * 3.0, c = 2 * 0.05 * w;
+    auto reference = [&](double t_end) {
+        double q = 0, qd = 0;
+        const double dt = 1e-5;
+        auto f = [&](double t, double x, double xd) { return -kP * v * t / 10 - c * xd - w * w * x; };
+        for (double t = 0; t < t_end - dt / 2; t += dt) {
+            const double k1 = qd, l1 = f(t, q, qd);
+            const double k2 = qd + dt / 2 * l1, l2 = f(t + dt / 2, q + dt / 2 * k1, qd + dt / 2 * l1);
+            const double k3 = qd + dt / 2 * l2, l3 = f(t + dt / 2, q + dt / 2 * k2, qd + dt / 2 * l2);
+            const double k4 = qd + dt * l3, l4 = f(t + dt, q + dt * k3, qd + dt * l3);
+            q += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+            qd += dt / 6 * (l1 + 2 * l2 + 2 * l3 + l4);
+        }
+        return q;
+    };
+    const double scale = kP / (w * w);
+    for (double rate : {50.0, 500.0}) {
+        const Results r = calcMovingLoadResponse(b, {{0, 0.0, kP}}, makeSettings(v, rate), 1.8);
+        double worst = 0;
+        for (int k = 5; k < r.time_s.size(); k += 5)
+            worst = std::max(worst, std::abs(r.q(k, 0) - reference(r.time_s[k])) / scale);
+        ::testing::Test::RecordProperty("worst_error_at_" + std::to_string(static_cast<int>(rate)) + "_hz",
+                                        std::to_string(worst));
+        EXPECT_LT(worst, 1e-9) << rate << " Hz";
+    }
 }
 
 TEST(MovingLoad, TrainOfEquallySpacedLoadsResonatesAtL0FOverI) {

@@ -4,6 +4,7 @@
 // and the three solvers against each other on it (the study's Sections 4.3
 // and 5: interaction effects are small on this stiff bridge).
 #include "bridge/bridge_loader.h"
+#include "output/compare_outputs.h"
 #include "output/run_outputs.h"
 #include "solvers/monolithic_solver.h"
 #include "solvers/moving_load_solver.h"
@@ -71,16 +72,23 @@ Peaks calcPeaks(const Results& r, const ModalBridge& b, const Scenario& s) {
     return p;
 }
 
-// Every peak of `b` within `tolerance` of `a`'s, those whose name contains `only` if given.
+// Every peak of `b` within `tolerance` of `a`'s, those whose name contains
+// `only` if given; a peak `b` lacks fails, except the car bodies of a moving load.
 void expectClose(const Peaks& a, const Peaks& b, double tolerance, const std::string& what,
                  const std::string& only = "") {
+    int compared = 0;
     for (const auto& [name, value] : a.values) {
         if (!only.empty() && name.find(only) == std::string::npos) continue;
-        if (!b.values.count(name)) continue;
+        if (!b.values.count(name)) {
+            EXPECT_EQ(name, "car body vertical") << what << ": no " << name;
+            continue;
+        }
         const double change = b.values.at(name) / value - 1;
         ::testing::Test::RecordProperty(what + " " + name, std::to_string(change));
         EXPECT_LT(std::abs(change), tolerance) << what << ": " << name << " " << b.values.at(name) << " vs " << value;
+        ++compared;
     }
+    EXPECT_GT(compared, 0) << what << ": nothing named " << only;
 }
 
 TEST_F(SesiaDefaultJob, PeakDeflectionIsTheQuasiStaticOneAmplifiedALittle) {
@@ -150,6 +158,25 @@ TEST_F(SesiaDefaultJob, MovingLoadAgreesWithBothOnTheBridge) {
     expectClose(s, l, 0.05, "moving load vs staggered");
 }
 
+TEST_F(SesiaDefaultJob, InteractionShowsInTheFirstBendingBandAsInFig23) {
+    // The study's Fig. 23: the interaction model and the moving load differ
+    // at 2C12Z by little, at about 4 Hz. Here the first bending family spans
+    // 3.43-4.14 Hz; the two interaction solvers differ by much less.
+    const nlohmann::json j = compareRuns({*monolithic_, *staggered_, *moving_load_}, *bridge_, *scenario_);
+    const nlohmann::json& sd = j["spectral_difference"];
+    EXPECT_EQ(sd["point"], "2C12Z");
+    for (const char* pair : {"moving-load_vs_monolithic", "moving-load_vs_staggered"}) {
+        const double f = sd[pair]["peak_frequency_hz"].get<double>();
+        RecordProperty(std::string(pair) + " peak_frequency_hz", std::to_string(f));
+        RecordProperty(std::string(pair) + " rms_ratio", std::to_string(sd[pair]["rms_ratio"].get<double>()));
+        EXPECT_GT(f, 3.3) << pair;
+        EXPECT_LT(f, 4.3) << pair;
+        EXPECT_LT(sd[pair]["rms_ratio"].get<double>(), 0.15) << pair;
+    }
+    EXPECT_LT(sd["staggered_vs_monolithic"]["rms_ratio"].get<double>(),
+              0.3 * sd["moving-load_vs_monolithic"]["rms_ratio"].get<double>());
+}
+
 TEST_F(SesiaDefaultJob, StaggeredHalfStepAndTightToleranceChangePeaksLittle) {
     RunSettings half = scenario_->run, tight = scenario_->run;
     half.staggered.step_s = 5e-4;
@@ -158,8 +185,8 @@ TEST_F(SesiaDefaultJob, StaggeredHalfStepAndTightToleranceChangePeaksLittle) {
     const Results h = runStaggered(*train_, *bridge_, half), t = runStaggered(*train_, *bridge_, tight);
     expectClose(a, calcPeaks(h, *bridge_, *scenario_), 0.005, "half step");
     // The default tolerance (1e-3 on the accelerations) is met: tightening it
-    // a thousandfold moves no peak by more than 0.1%.
-    expectClose(a, calcPeaks(t, *bridge_, *scenario_), 1e-3, "tolerance 1e-6");
+    // a thousandfold moves no peak by more than 1e-4 (measured 1e-6).
+    expectClose(a, calcPeaks(t, *bridge_, *scenario_), 1e-4, "tolerance 1e-6");
     EXPECT_GT(t.iterations, staggered_->iterations);
     EXPECT_EQ(t.unconverged_steps, 0);
 }

@@ -29,10 +29,25 @@ TEST(StaggeredSolver, SprungMassOnBeamMatchesPerfectContactReference) {
     const Peaks ours = calcPeaks(r, beam), ref = integrateReference(0);
     RecordProperty("midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
     RecordProperty("body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
-    EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, 0.01) << ours.midspan_m << " vs " << ref.midspan_m;
-    EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, 0.01) << ours.body_mps2 << " vs " << ref.body_mps2;
+    // The acceptance is 1%; measured 0.09% and 0.06%.
+    EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, 0.003) << ours.midspan_m << " vs " << ref.midspan_m;
+    EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, 0.003) << ours.body_mps2 << " vs " << ref.body_mps2;
     EXPECT_EQ(r.unconverged_steps, 0);
     EXPECT_EQ(r.lost_contact_samples, 0);
+}
+
+TEST(StaggeredSolver, DampedCarOnAHeavyWheelsetMatchesTheRailFollowingReference) {
+    // The damper feels the rail's velocity under the moving wheel (v phi_x q
+    // included) and the 1000 kg wheelset's inertia loads the beam: against
+    // the same physics with exact sine shapes, integrated independently.
+    // (Dropping v phi_x q from the reference moves its body peak by 3%.)
+    const ModalBridge beam = makeBeam();
+    const Results r = runStaggered(readTestTrain("damped_quarter_car_train.toml"), beam, makeSettings());
+    const Peaks ours = calcPeaks(r, beam), ref = integrateRailFollowingReference(1000, 50e3);
+    RecordProperty("midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
+    RecordProperty("body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
+    EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, 0.002) << ours.midspan_m << " vs " << ref.midspan_m;
+    EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, 0.005) << ours.body_mps2 << " vs " << ref.body_mps2;
 }
 
 TEST(StaggeredSolver, AgreesWithTheMonolithicSolverOverTheWholeHistory) {
@@ -51,8 +66,8 @@ TEST(StaggeredSolver, AgreesWithTheMonolithicSolverOverTheWholeHistory) {
                         a.carbody_vertical_mps2.cwiseAbs().maxCoeff();
     RecordProperty("worst_deflection_difference_of_peak", std::to_string(worst));
     RecordProperty("worst_body_acceleration_difference_of_peak", std::to_string(body));
-    EXPECT_LT(worst, 0.005);
-    EXPECT_LT(body, 0.01);
+    EXPECT_LT(worst, 0.0005);  // measured 0.004%
+    EXPECT_LT(body, 0.01);     // measured 0.6%: the monolithic contact feels the rail nodes' kinks
     // Wheel loads: static plus the rail's reaction, the same in both.
     const double load = (a.wheel_normal_N - b.wheel_normal_N).cwiseAbs().maxCoeff() / a.wheel_static_N[0];
     EXPECT_LT(load, 0.005);
@@ -69,8 +84,8 @@ TEST(StaggeredSolver, HalvingTheStepChangesPeaksByLessThanHalfAPercent) {
     const Peaks b = calcPeaks(runStaggered(train, beam, fine), beam);
     RecordProperty("midspan_change", std::to_string(a.midspan_m / b.midspan_m - 1));
     RecordProperty("body_acceleration_change", std::to_string(a.body_mps2 / b.body_mps2 - 1));
-    EXPECT_NEAR(a.midspan_m / b.midspan_m, 1, 0.005);
-    EXPECT_NEAR(a.body_mps2 / b.body_mps2, 1, 0.005);
+    EXPECT_NEAR(a.midspan_m / b.midspan_m, 1, 0.0005);  // the acceptance 0.5%; measured 0.001%
+    EXPECT_NEAR(a.body_mps2 / b.body_mps2, 1, 0.0005);
 }
 
 TEST(StaggeredSolver, ConvergesToItsToleranceAndSaysWhenItCannot) {
