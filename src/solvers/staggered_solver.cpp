@@ -5,6 +5,7 @@
 #include "solvers/newmark.h"
 #include "solvers/rail_following_vehicle.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -53,9 +54,34 @@ private:
 // w = phi q, w' = phi q' + v phi_x q, w'' = phi q'' + 2 v phi_x q' (the shapes
 // are linear between rail nodes, phi_xx = 0). Within a step it is linear in
 // the new modal acceleration; the parts fixed by the prediction are kept.
-struct WheelRailMotion {
-    RailShapes::Point point;
-    double z_u, z_v, z_a, y_u, y_v, y_a;  // from the predicted modal state
+class WheelRailMotion {
+public:
+    // At a step's start, with the wheel at x: the parts the predicted modal
+    // state (q^, q^') fixes.
+    bool predict(const RailShapes& rail, int line, double x_m, double v, const Eigen::VectorXd& qp,
+                 const Eigen::VectorXd& qdp) {
+        point_ = rail.findPoint(line, x_m);
+        z_ = {rail.calcVertical(point_, qp), rail.calcVertical(point_, qdp) + v * rail.calcVerticalSlope(point_, qp),
+              2 * v * rail.calcVerticalSlope(point_, qdp)};
+        y_ = {rail.calcLateral(point_, qp), rail.calcLateral(point_, qdp) + v * rail.calcLateralSlope(point_, qp),
+              2 * v * rail.calcLateralSlope(point_, qdp)};
+        return point_.inverse_length_1_m > 0;  // on the bridge
+    }
+    // Displacement, velocity and acceleration (z, y) for the modal
+    // acceleration a: q = q^ + du a, q' = q^' + dv a.
+    void complete(const RailShapes& rail, const Eigen::VectorXd& a, double v, double du, double dv,
+                  Eigen::Ref<Eigen::Vector2d> u, Eigen::Ref<Eigen::Vector2d> ud, Eigen::Ref<Eigen::Vector2d> udd) const {
+        const double za = rail.calcVertical(point_, a), zsa = rail.calcVerticalSlope(point_, a);
+        const double ya = rail.calcLateral(point_, a), ysa = rail.calcLateralSlope(point_, a);
+        u << z_[0] + du * za, y_[0] + du * ya;
+        ud << z_[1] + dv * za + v * du * zsa, y_[1] + dv * ya + v * du * ysa;
+        udd << z_[2] + za + 2 * v * dv * zsa, y_[2] + ya + 2 * v * dv * ysa;
+    }
+    const RailShapes::Point& getPoint() const { return point_; }
+
+private:
+    RailShapes::Point point_;
+    std::array<double, 3> z_{}, y_{};  // displacement, velocity, acceleration from the prediction
 };
 
 }  // namespace
@@ -114,19 +140,9 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
             const Eigen::VectorXd& qp = modes.getPredictedQ();
             const Eigen::VectorXd& qdp = modes.getPredictedQdot();
             bool coupled = false;  // a wheel on the bridge
-            for (int w = 0; w < wheel_count; ++w) {
-                WheelRailMotion& m = motion[w];
-                m.point = rail.findPoint(layout.wheels[w].rail_line, x0 + speed * t + layout.wheels[w].x_ref_m);
-                coupled = coupled || m.point.inverse_length_1_m > 0;
-                const double zs = rail.calcVerticalSlope(m.point, qp), ys = rail.calcLateralSlope(m.point, qp);
-                const double zsv = rail.calcVerticalSlope(m.point, qdp), ysv = rail.calcLateralSlope(m.point, qdp);
-                m.z_u = rail.calcVertical(m.point, qp);
-                m.z_v = rail.calcVertical(m.point, qdp) + speed * zs;
-                m.z_a = 2 * speed * zsv;
-                m.y_u = rail.calcLateral(m.point, qp);
-                m.y_v = rail.calcLateral(m.point, qdp) + speed * ys;
-                m.y_a = 2 * speed * ysv;
-            }
+            for (int w = 0; w < wheel_count; ++w)
+                coupled |= motion[w].predict(rail, layout.wheels[w].rail_line,
+                                             x0 + speed * t + layout.wheels[w].x_ref_m, speed, qp, qdp);
             qddot = modes.getQddot();  // first guess: the last step's
             int iteration = 0;
             bool converged = false;
@@ -135,17 +151,9 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
                 // Vehicles on the rail as the bridge's current iterate moves it.
                 double vehicle_change = 0;
                 for (int v = 0; v < vehicle_count; ++v) {
-                    for (int j = 0; j < vehicles[v].getWheelCount(); ++j) {
-                        const WheelRailMotion& m = motion[first_wheel[v] + j];
-                        const double za = rail.calcVertical(m.point, qddot), ya = rail.calcLateral(m.point, qddot);
-                        const double zsa = rail.calcVerticalSlope(m.point, qddot);
-                        const double ysa = rail.calcLateralSlope(m.point, qddot);
-                        rail_u[v].segment<2>(2 * j) << m.z_u + du * za, m.y_u + du * ya;
-                        rail_v[v].segment<2>(2 * j) << m.z_v + dv * za + speed * du * zsa,
-                            m.y_v + dv * ya + speed * du * ysa;
-                        rail_a[v].segment<2>(2 * j) << m.z_a + za + 2 * speed * dv * zsa,
-                            m.y_a + ya + 2 * speed * dv * ysa;
-                    }
+                    for (int j = 0; j < vehicles[v].getWheelCount(); ++j)
+                        motion[first_wheel[v] + j].complete(rail, qddot, speed, du, dv, rail_u[v].segment<2>(2 * j),
+                                                            rail_v[v].segment<2>(2 * j), rail_a[v].segment<2>(2 * j));
                     vehicle_change = std::max(vehicle_change, vehicles[v].solve(rail_u[v], rail_v[v], rail_a[v], forces[v]));
                 }
                 // The bridge under the wheels' forces: static load plus the rails' reaction, reversed.
@@ -153,7 +161,7 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
                 for (int v = 0; v < vehicle_count; ++v)
                     for (int j = 0; j < vehicles[v].getWheelCount(); ++j) {
                         const int w = first_wheel[v] + j;
-                        rail.addLoad(motion[w].point, -forces[v][2 * j + 1],
+                        rail.addLoad(motion[w].getPoint(), -forces[v][2 * j + 1],
                                      -(layout.wheels[w].static_load_N + forces[v][2 * j]), modal_force);
                     }
                 const Eigen::VectorXd next = modes.solve(modal_force);
