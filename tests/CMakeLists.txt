@@ -36,6 +36,7 @@ trainbridge_test(bridge_tests
 trainbridge_test(coupling_tests coupling/wheel_rail_contact_test.cpp
   coupling/monolithic_solver_test.cpp coupling/staggered_solver_test.cpp
   coupling/moving_load_solver_test.cpp coupling/critical_speed_test.cpp
+  coupling/rail_following_vehicle_test.cpp
   coupling/sesia_run_test.cpp)
 trainbridge_test(signal_tests signal/lowpass_test.cpp signal/spectrum_test.cpp)
 trainbridge_test(oma_tests oma/ssi_cov_test.cpp oma/ambient_test.cpp)
