@@ -15,9 +15,9 @@ struct Options {
 };
 
 void compare(const Options& o) {
-    const Scenario s = o.scenario.empty() ? readDefaultScenario() : readScenario(o.scenario);
+    const Scenario s = readScenarioOrDefault(o.scenario);
     const Train train = readTrain(s.train_file);
-    std::cerr << "trainbridge compare: " << s.file << "\n  " << train.name << " at " << s.speed_kmh
+    std::cerr << "trainbridge compare: " << s.file << "\n  " << train.name << " at " << 3.6 * s.run.placement.speed_m_s
               << " km/h over " << s.bridge_file << "\n";
     const ModalBridge bridge = loadScenarioBridge(s);
     std::vector<Results> runs;

@@ -17,10 +17,10 @@ struct Options {
 };
 
 void run(const Options& o) {
-    Scenario s = o.scenario.empty() ? readDefaultScenario() : readScenario(o.scenario);
+    Scenario s = readScenarioOrDefault(o.scenario);
     if (!o.solver.empty()) s.solver = o.solver;
     const Train train = readTrain(s.train_file);
-    std::cerr << "trainbridge run: " << s.file << "\n  " << train.name << " at " << s.speed_kmh
+    std::cerr << "trainbridge run: " << s.file << "\n  " << train.name << " at " << 3.6 * s.run.placement.speed_m_s
               << " km/h over " << s.bridge_file << ", " << s.solver << " solver\n";
     const ModalBridge bridge = loadScenarioBridge(s);
     std::cerr << "  " << bridge.getModeCount() << " modes, " << bridge.frequency_hz[0] << " to "

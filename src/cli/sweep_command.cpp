@@ -20,7 +20,7 @@ struct Options {
 };
 
 void sweep(const Options& o) {
-    Scenario s = o.scenario.empty() ? readDefaultScenario() : readScenario(o.scenario);
+    Scenario s = readScenarioOrDefault(o.scenario);
     if (!o.solver.empty()) s.solver = o.solver;
     if (o.to_kmh < o.from_kmh) {
         std::cerr << "error: --to-kmh " << o.to_kmh << " is below --from-kmh " << o.from_kmh << "\n";
@@ -38,12 +38,12 @@ void sweep(const Options& o) {
               << o.from_kmh + (count - 1) * o.step_kmh << " km/h\n";
     std::vector<nlohmann::json> summaries;
     for (int k = 0; k < count; ++k) {
-        s.speed_kmh = o.from_kmh + k * o.step_kmh;
-        s.run.placement.speed_m_s = s.speed_kmh / 3.6;
+        const double speed_kmh = o.from_kmh + k * o.step_kmh;
+        s.run.placement.speed_m_s = speed_kmh / 3.6;
         const Results r = runScenarioSolver(s, s.solver, train, bridge, "sweep");
         summaries.push_back(summariseRun(r, calcBridgeHistories(r, bridge, s)));
         const std::string& point = s.output.points.front();
-        std::fprintf(stderr, "\r  %6.1f km/h: %s %.4g mm (%.2f s)\n", s.speed_kmh, point.c_str(),
+        std::fprintf(stderr, "\r  %6.1f km/h: %s %.4g mm (%.2f s)\n", speed_kmh, point.c_str(),
                      1e3 * summaries.back()["points"][point]["max_abs_displacement_m"].get<double>(),
                      r.wall_time_s);
     }

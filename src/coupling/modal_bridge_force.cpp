@@ -67,8 +67,8 @@ ModalBridgeForce::WheelRail ModalBridgeForce::calcWheelRail(const SimTK::State& 
     const WheelContact& w = wheels_[i];
     WheelRail r;
     r.point = rail_.findPoint(w.rail_line, findWheelX(s, i));
-    r.rail_z_m = rail_.calcVertical(r.point, q);
-    const double rail_y = rail_.calcLateral(r.point, q);
+    r.rail_z_m = rail_.calcVertical(r.point, q).w_m;
+    const double rail_y = rail_.calcLateral(r.point, q).w_m;
     const SimTK::Vec3 p =
         matter_.getMobilizedBody(w.wheelset).findStationLocationInGround(s, w.station);
     // The rail moving down (w < 0) opens the contact; the wheel moving down closes it.

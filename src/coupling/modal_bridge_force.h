@@ -57,7 +57,6 @@ public:
     double calcBridgeKineticEnergy(const SimTK::State& s) const;
     int getModeCount() const { return omega2_.size(); }
     int getWheelCount() const { return wheels_.size(); }
-    double getStaticLoad(int wheel) const { return wheels_[wheel].static_load_N; }
     SimTK::ZIndex getFirstZIndex() const { return z0_; }
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,

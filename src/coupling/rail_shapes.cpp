@@ -25,18 +25,16 @@ RailShapes::Point RailShapes::findPoint(int line, double x_m) const {
     return p;
 }
 
-double RailShapes::interpolate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const {
+RailShapes::RailValue RailShapes::evaluate(const Eigen::MatrixXd& S, const Point& p,
+                                           const Eigen::VectorXd& q) const {
+    if (p.inverse_length_1_m == 0) return {};  // off the line: rigid track
     const int k = p.segment.node;
-    double w = 0;
-    if (p.segment.alpha1 != 0) w += p.segment.alpha1 * S.col(k).dot(q);
-    if (p.segment.alpha2 != 0) w += p.segment.alpha2 * S.col(k + 1).dot(q);
-    return w;
-}
-
-double RailShapes::differentiate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const {
-    if (p.inverse_length_1_m == 0) return 0;
-    const int k = p.segment.node;
-    return p.inverse_length_1_m * (S.col(k + 1).dot(q) - S.col(k).dot(q));
+    const double at_k = S.col(k).dot(q), at_next = S.col(k + 1).dot(q);
+    RailValue r;
+    if (p.segment.alpha1 != 0) r.w_m += p.segment.alpha1 * at_k;
+    if (p.segment.alpha2 != 0) r.w_m += p.segment.alpha2 * at_next;
+    r.slope = p.inverse_length_1_m * (at_next - at_k);
+    return r;
 }
 
 void RailShapes::addLoad(const Point& p, double fy_N, double fz_N, Eigen::VectorXd& modal_force) const {

@@ -27,19 +27,20 @@ public:
     Point findPoint(int line, double x_m) const;
 
     // Rail displacement at the point for modal coordinates q, and its slope
-    // d/dx (what a moving wheel adds to the rail velocity: v dw/dx).
-    double calcVertical(const Point& p, const Eigen::VectorXd& q) const { return interpolate(vertical_[p.line], p, q); }
-    double calcLateral(const Point& p, const Eigen::VectorXd& q) const { return interpolate(lateral_[p.line], p, q); }
-    double calcVerticalSlope(const Point& p, const Eigen::VectorXd& q) const { return differentiate(vertical_[p.line], p, q); }
-    double calcLateralSlope(const Point& p, const Eigen::VectorXd& q) const { return differentiate(lateral_[p.line], p, q); }
+    // d/dx (what a moving wheel adds to the rail velocity: v dw/dx), both
+    // from the same two node values.
+    struct RailValue {
+        double w_m = 0, slope = 0;
+    };
+    RailValue calcVertical(const Point& p, const Eigen::VectorXd& q) const { return evaluate(vertical_[p.line], p, q); }
+    RailValue calcLateral(const Point& p, const Eigen::VectorXd& q) const { return evaluate(lateral_[p.line], p, q); }
 
     // modal_force += Phi^T f for a force (fy, fz) on the rail at the point
     // (y left, z up), spread over the segment's two nodes by eq. (12).
     void addLoad(const Point& p, double fy_N, double fz_N, Eigen::VectorXd& modal_force) const;
 
 private:
-    double interpolate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const;
-    double differentiate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const;
+    RailValue evaluate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const;
 
     std::vector<RailLine> lines_;  // positions only: the shapes are below, node by node
     std::vector<Eigen::MatrixXd> vertical_, lateral_;  // per line: modes x nodes

@@ -17,9 +17,8 @@ constexpr double kRailScale_m = 1e-3, kRailAccelerationScale_mps2 = 1.0;
 
 TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
                              const TrainPlacement& placement, const ContactSettings& contact)
-    : matter_(system_), forces_(system_) {
-    const TrainLayout layout = calcTrainLayout(train, bridge, placement.track);
-    last_axle_m_ = layout.last_axle_m;
+    : matter_(system_), forces_(system_), layout_(calcTrainLayout(train, bridge, placement.track)) {
+    const TrainLayout& layout = layout_;
     std::vector<std::vector<SimTK::MobilizedBodyIndex>> mobods;
     for (int v = 0; v < static_cast<int>(train.vehicles.size()); ++v) {
         // Travelling frame: x = 0 at the leading axle, x forward.
@@ -43,8 +42,6 @@ TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
                                                  : contact.stiffness_N_m;
         w.lateral_stiffness_N_m = contact.lateral_stiffness_N_m;
         wheels.push_back(w);
-        wheel_vehicle_.push_back(t.vehicle);
-        wheel_names_.push_back(t.name);
     }
     auto* force = new ModalBridgeForce(forces_, matter_, bridge, std::move(wheels),
                                        placement.speed_m_s, placement.front_x0_m);

@@ -8,6 +8,7 @@
 #include "bridge/modal_bridge.h"
 #include "coupling/coupling_settings.h"
 #include "coupling/modal_bridge_force.h"
+#include "coupling/train_wheels.h"
 #include "vehicle/consist.h"
 
 #include <Simbody.h>
@@ -31,11 +32,8 @@ public:
     // The body of each vehicle that carries its passengers (its heaviest).
     const SimTK::MobilizedBody& getCarBody(int vehicle) const;
     int getVehicleCount() const { return car_bodies_.size(); }
-    // Per wheel (two per wheelset, left first, in the ModalBridgeForce's order): its vehicle.
-    const std::vector<int>& getWheelVehicles() const { return wheel_vehicle_; }
-    // vN_wsK_left / _right: vehicle N from the front, its K-th wheelset.
-    const std::vector<std::string>& getWheelNames() const { return wheel_names_; }
-    double getLastAxleOffset_m() const { return last_axle_m_; }  // behind the leading axle, > 0
+    // Where the wheels are, in the ModalBridgeForce's order.
+    const TrainLayout& getLayout() const { return layout_; }
 
     // The static equilibrium on the rigid approach, realized to Stage::Model,
     // with error weights that make the modal states count (docs/coupling.md).
@@ -47,9 +45,7 @@ private:
     SimTK::GeneralForceSubsystem forces_;
     const ModalBridgeForce* bridge_force_ = nullptr;  // owned by forces_
     std::vector<SimTK::MobilizedBodyIndex> car_bodies_;
-    std::vector<int> wheel_vehicle_;
-    std::vector<std::string> wheel_names_;
-    double last_axle_m_ = 0;
+    TrainLayout layout_;
     Eigen::VectorXd z_weights_;
 };
 

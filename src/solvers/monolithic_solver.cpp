@@ -47,15 +47,13 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
     const auto start = std::chrono::steady_clock::now();
     const TrainOnBridge system(train, bridge, settings.placement, settings.contact);
     const ModalBridgeForce& force = system.getBridgeForce();
-    const double t_end = calcEndTime(settings, system.getLastAxleOffset_m(), bridge.length_m);
+    const double t_end = calcEndTime(settings, system.getLayout().last_axle_m, bridge.length_m);
     const int samples = calcSampleCount(settings, t_end);
     const int n = bridge.getModeCount(), vehicles = system.getVehicleCount();
     const int wheels = force.getWheelCount();
 
     Results r = allocateResults("monolithic", settings.placement.speed_m_s, samples, n, vehicles, wheels);
-    r.wheel_vehicle = system.getWheelVehicles();
-    r.wheel_names = system.getWheelNames();
-    for (const TrainVehicle& v : train.vehicles) r.vehicle_type.push_back(train.types[v.type].name);
+    describeTrain(train, system.getLayout(), r);
 
     SimTK::State state = system.makeInitialState();
     std::unique_ptr<SimTK::Integrator> integrator = makeIntegrator(settings.integrator, system.getSystem());
@@ -103,7 +101,6 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
             last_report = now;
         }
     }
-    for (int w = 0; w < wheels; ++w) r.wheel_static_N.push_back(force.getStaticLoad(w));
     r.steps = integrator->getNumStepsTaken();
     r.realizations = integrator->getNumRealizations();
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -37,10 +37,10 @@ public:
         }
     }
     // Advances (q, qdot) over one step with the load going from p0 to p1.
-    void advance(Eigen::ArrayXd& q, Eigen::ArrayXd& qdot, const Eigen::ArrayXd& p0,
-                 const Eigen::ArrayXd& p1) const {
-        const Eigen::ArrayXd q1 = qq_ * q + qv_ * qdot + qp0_ * p0 + qp1_ * p1;
-        qdot = vq_ * q + vv_ * qdot + vp0_ * p0 + vp1_ * p1;
+    void advance(Eigen::ArrayXd& q, Eigen::ArrayXd& qdot, const Eigen::VectorXd& p0,
+                 const Eigen::VectorXd& p1) const {
+        const Eigen::ArrayXd q1 = qq_ * q + qv_ * qdot + qp0_ * p0.array() + qp1_ * p1.array();
+        qdot = vq_ * q + vv_ * qdot + vp0_ * p0.array() + vp1_ * p1.array();
         q = q1;
     }
 
@@ -63,28 +63,29 @@ Results calcMovingLoadResponse(const ModalBridge& bridge, const std::vector<Movi
     const Eigen::ArrayXd omega2 = bridge.calcAngularFrequencies().array().square();
     const Eigen::ArrayXd two_zeta_omega = bridge.calcModalDamping().array();
 
-    auto calcModalForce = [&](double t) {
-        Eigen::VectorXd p = Eigen::VectorXd::Zero(n);
+    auto calcModalForce = [&](double t, Eigen::VectorXd& p) {
+        p.setZero();
         for (const MovingLoad& l : loads)
             rail.addLoad(rail.findPoint(l.rail_line, x0 + speed * t + l.x_ref_m), 0, -l.load_N, p);
-        return Eigen::ArrayXd(p);
     };
     Results r = allocateResults("moving-load", speed, samples, n, 0, 0);
-    Eigen::ArrayXd q = Eigen::ArrayXd::Zero(n), qdot = q, p = calcModalForce(0);
+    Eigen::ArrayXd q = Eigen::ArrayXd::Zero(n), qdot = q;
+    Eigen::VectorXd p(n), next(n);  // the modal load at the step's start and end
+    calcModalForce(0, p);
     // Samples gathered a block at a time and written to the (samples x modes)
     // histories as blocks: a row at a time would touch a cache line per mode.
     constexpr int kBlock = 64;
     Eigen::MatrixXd q_block(n, kBlock), qddot_block(n, kBlock);
     for (int k = 0; k < samples; ++k) {
         for (int sub = 0; k > 0 && sub < substeps; ++sub) {
-            const Eigen::ArrayXd next = calcModalForce(((k - 1) * substeps + sub + 1) * h);
+            calcModalForce(((k - 1) * substeps + sub + 1) * h, next);
             exact.advance(q, qdot, p, next);
-            p = next;
+            p.swap(next);
             ++r.steps;
         }
         r.time_s[k] = k / settings.output_rate_hz;
         q_block.col(k % kBlock) = q.matrix();
-        qddot_block.col(k % kBlock) = (p - two_zeta_omega * qdot - omega2 * q).matrix();
+        qddot_block.col(k % kBlock) = (p.array() - two_zeta_omega * qdot - omega2 * q).matrix();
         if (k % kBlock == kBlock - 1 || k == samples - 1) {
             const int first = k - k % kBlock, count = k % kBlock + 1;
             r.q.middleRows(first, count) = q_block.leftCols(count).transpose();

@@ -55,4 +55,9 @@ void describeWheels(const TrainLayout& layout, Results& r) {
     }
 }
 
+void describeTrain(const Train& train, const TrainLayout& layout, Results& r) {
+    describeWheels(layout, r);
+    for (const TrainVehicle& v : train.vehicles) r.vehicle_type.push_back(train.types[v.type].name);
+}
+
 }  // namespace tb

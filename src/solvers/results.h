@@ -34,6 +34,7 @@ struct Results {
     double first_unconverged_time_s = -1;   // < 0: none
 };
 
+struct Train;
 struct TrainLayout;
 
 // Results with every history sized (samples x modes, vehicles, wheels) for
@@ -43,5 +44,7 @@ Results allocateResults(const std::string& solver, double speed_m_s, int samples
 
 // The wheels' names, vehicles and static loads from the train's layout.
 void describeWheels(const TrainLayout& layout, Results& r);
+// The same and each vehicle's type: for solvers that move the vehicles.
+void describeTrain(const Train& train, const TrainLayout& layout, Results& r);
 
 }  // namespace tb

@@ -46,7 +46,7 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
     s.train_file = path("train");
     s.bridge_file = path("bridge");
     s.cache_dir = r.get<std::string>(root, "cache_dir", "out/cache", "the scenario");
-    s.speed_kmh = r.requirePositive(root, "speed_kmh", "the scenario");
+    const double speed_kmh = r.requirePositive(root, "speed_kmh", "the scenario");
     if (root.get("modes") && root.get("fmax_hz"))
         r.fail(root.get("fmax_hz"), "give either modes or fmax_hz, not both");
     if (root.get("modes")) {
@@ -69,7 +69,7 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
                           std::to_string(s.modes.count));
     }
     TrainPlacement& p = s.run.placement;
-    p.speed_m_s = s.speed_kmh / 3.6;
+    p.speed_m_s = speed_kmh / 3.6;
     const int64_t track = r.get<int64_t>(root, "track", 1, "the scenario");
     if (track < 1) r.fail(root.get("track"), "track must be 1 or more");
     p.track = static_cast<int>(track);
@@ -201,6 +201,10 @@ Scenario readDefaultScenario() {
     Scenario s = parseScenario(reader, root, std::filesystem::path(kDefaultScenarioPath).parent_path());
     s.file = "(embedded default, " + std::string(kDefaultScenarioPath) + ")";
     return s;
+}
+
+Scenario readScenarioOrDefault(const std::string& path) {
+    return path.empty() ? readDefaultScenario() : readScenario(path);
 }
 
 ModalBridge loadScenarioBridge(const Scenario& s) {

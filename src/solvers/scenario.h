@@ -30,7 +30,6 @@ struct OutputSettings {
 struct Scenario {
     std::string file;             // where it was read from ("(default)" when embedded)
     std::string train_file, bridge_file, cache_dir;
-    double speed_kmh = 0;
     ModeRequest modes;
     // One ratio for all modes, or one per mode; empty: the bridge's own.
     std::vector<double> damping_ratio;
@@ -48,6 +47,8 @@ struct Scenario {
 
 Scenario readScenario(const std::string& path);
 Scenario readDefaultScenario();
+// The file, or the embedded default when the path is empty (what every command takes).
+Scenario readScenarioOrDefault(const std::string& path);
 
 // The bridge as the scenario asks for it: its modes (the first N, or up to
 // fmax) with the scenario's damping, checked to have the track's rail lines

@@ -61,18 +61,18 @@ public:
     bool predict(const RailShapes& rail, int line, double x_m, double v, const Eigen::VectorXd& qp,
                  const Eigen::VectorXd& qdp) {
         point_ = rail.findPoint(line, x_m);
-        z_ = {rail.calcVertical(point_, qp), rail.calcVertical(point_, qdp) + v * rail.calcVerticalSlope(point_, qp),
-              2 * v * rail.calcVerticalSlope(point_, qdp)};
-        y_ = {rail.calcLateral(point_, qp), rail.calcLateral(point_, qdp) + v * rail.calcLateralSlope(point_, qp),
-              2 * v * rail.calcLateralSlope(point_, qdp)};
+        const RailShapes::RailValue z = rail.calcVertical(point_, qp), zd = rail.calcVertical(point_, qdp);
+        const RailShapes::RailValue y = rail.calcLateral(point_, qp), yd = rail.calcLateral(point_, qdp);
+        z_ = {z.w_m, zd.w_m + v * z.slope, 2 * v * zd.slope};
+        y_ = {y.w_m, yd.w_m + v * y.slope, 2 * v * yd.slope};
         return point_.inverse_length_1_m > 0;  // on the bridge
     }
     // Displacement, velocity and acceleration (z, y) for the modal
     // acceleration a: q = q^ + du a, q' = q^' + dv a.
     void complete(const RailShapes& rail, const Eigen::VectorXd& a, double v, double du, double dv,
                   Eigen::Ref<Eigen::Vector2d> u, Eigen::Ref<Eigen::Vector2d> ud, Eigen::Ref<Eigen::Vector2d> udd) const {
-        const double za = rail.calcVertical(point_, a), zsa = rail.calcVerticalSlope(point_, a);
-        const double ya = rail.calcLateral(point_, a), ysa = rail.calcLateralSlope(point_, a);
+        const RailShapes::RailValue z = rail.calcVertical(point_, a), y = rail.calcLateral(point_, a);
+        const double za = z.w_m, zsa = z.slope, ya = y.w_m, ysa = y.slope;
         u << z_[0] + du * za, y_[0] + du * ya;
         ud << z_[1] + dv * za + v * du * zsa, y_[1] + dv * ya + v * du * ysa;
         udd << z_[2] + za + 2 * v * dv * zsa, y_[2] + ya + 2 * v * dv * ysa;
@@ -118,8 +118,7 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
     NewmarkModes modes(bridge, scheme);
 
     Results r = allocateResults("staggered", speed, samples, n, vehicle_count, wheel_count);
-    describeWheels(layout, r);
-    for (const TrainVehicle& v : train.vehicles) r.vehicle_type.push_back(train.types[v.type].name);
+    describeTrain(train, layout, r);
 
     std::vector<WheelRailMotion> motion(wheel_count);
     std::vector<Eigen::VectorXd> rail_u(vehicle_count), rail_v(vehicle_count), rail_a(vehicle_count),

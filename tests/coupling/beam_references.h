@@ -6,9 +6,12 @@
 #include "bridge/analytic_bridge.h"
 #include "bridge/modal_bridge.h"
 #include "solvers/results.h"
+#include "solvers/run_settings.h"
 #include "vehicle/consist.h"
 
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,6 +33,33 @@ inline double omega(int n) { return std::pow(n * M_PI / kL, 2) * std::sqrt(kEI /
 struct Peaks {
     double midspan_m = 0, body_mps2 = 0;
 };
+
+// Fixed-step RK4 of s' = rhs(t, s) over the crossing, 0 to L / v, for a
+// state (q, q', y, y', ...) of the beam's modes and the body: the peak
+// midspan deflection and the peak of the body's acceleration y''.
+template <class Rhs>
+Peaks integrateCrossing(const Rhs& rhs, int size, double dt) {
+    const int n = kModes;
+    std::vector<double> s(size, 0);
+    Peaks p;
+    const int steps = static_cast<int>(std::round(kL / kSpeed / dt));
+    auto add = [&](const std::vector<double>& a, const std::vector<double>& b, double h) {
+        std::vector<double> out(size);
+        for (int i = 0; i < size; ++i) out[i] = a[i] + h * b[i];
+        return out;
+    };
+    for (int k = 0; k < steps; ++k) {
+        const double t = k * dt;
+        const auto k1 = rhs(t, s), k2 = rhs(t + dt / 2, add(s, k1, dt / 2)),
+                   k3 = rhs(t + dt / 2, add(s, k2, dt / 2)), k4 = rhs(t + dt, add(s, k3, dt));
+        for (int i = 0; i < size; ++i) s[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+        double w = 0;
+        for (int i = 0; i < n; ++i) w += phi(i + 1, kL / 2) * s[i];
+        p.midspan_m = std::max(p.midspan_m, std::abs(w));
+        p.body_mps2 = std::max(p.body_mps2, std::abs(rhs(t + dt, s)[2 * n + 1]));
+    }
+    return p;
+}
 
 // The sprung mass with a massless wheel that stays on the beam (the study's
 // perfect contact), or with the 5 kg wheelset on a contact spring of total
@@ -61,25 +91,7 @@ inline Peaks integrateReference(double kc, double dt = 2e-5) {
         }
         return d;
     };
-    std::vector<double> s(size, 0);
-    Peaks p;
-    const int steps = static_cast<int>(std::round(kL / kSpeed / dt));
-    for (int k = 0; k < steps; ++k) {
-        const double t = k * dt;
-        auto add = [&](const std::vector<double>& a, const std::vector<double>& b, double h) {
-            std::vector<double> r(size);
-            for (int i = 0; i < size; ++i) r[i] = a[i] + h * b[i];
-            return r;
-        };
-        const auto k1 = rhs(t, s), k2 = rhs(t + dt / 2, add(s, k1, dt / 2)),
-                   k3 = rhs(t + dt / 2, add(s, k2, dt / 2)), k4 = rhs(t + dt, add(s, k3, dt));
-        for (int i = 0; i < size; ++i) s[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-        double w = 0;
-        for (int i = 0; i < n; ++i) w += phi(i + 1, kL / 2) * s[i];
-        p.midspan_m = std::max(p.midspan_m, std::abs(w));
-        p.body_mps2 = std::max(p.body_mps2, std::abs(rhs(t + dt, s)[2 * n + 1]));
-    }
-    return p;
+    return integrateCrossing(rhs, size, dt);
 }
 
 // The damped sprung mass on a heavy wheelset (damped_quarter_car.urdf:
@@ -117,25 +129,7 @@ inline Peaks integrateRailFollowingReference(double m_w, double c, double dt = 2
         d[2 * n + 1] = suspension / kMv;
         return d;
     };
-    std::vector<double> s(size, 0);
-    Peaks p;
-    const int steps = static_cast<int>(std::round(kL / kSpeed / dt));
-    for (int k = 0; k < steps; ++k) {
-        const double t = k * dt;
-        auto add = [&](const std::vector<double>& a, const std::vector<double>& b, double h) {
-            std::vector<double> out(size);
-            for (int i = 0; i < size; ++i) out[i] = a[i] + h * b[i];
-            return out;
-        };
-        const auto k1 = rhs(t, s), k2 = rhs(t + dt / 2, add(s, k1, dt / 2)),
-                   k3 = rhs(t + dt / 2, add(s, k2, dt / 2)), k4 = rhs(t + dt, add(s, k3, dt));
-        for (int i = 0; i < size; ++i) s[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-        double w = 0;
-        for (int i = 0; i < n; ++i) w += phi(i + 1, kL / 2) * s[i];
-        p.midspan_m = std::max(p.midspan_m, std::abs(w));
-        p.body_mps2 = std::max(p.body_mps2, std::abs(rhs(t + dt, s)[2 * n + 1]));
-    }
-    return p;
+    return integrateCrossing(rhs, size, dt);
 }
 
 inline ModalBridge makeBeam(double damping = 0, int rail_nodes = 201) {
@@ -152,6 +146,25 @@ inline ModalBridge makeBeam(double damping = 0, int rail_nodes = 201) {
 inline Peaks calcPeaks(const Results& r, const ModalBridge& b) {
     const Eigen::VectorXd w = r.q * b.findOutput("midspan").row.transpose();
     return {w.cwiseAbs().maxCoeff(), r.carbody_vertical_mps2.cwiseAbs().maxCoeff()};
+}
+
+// Records both ratios of ours to the reference and expects each within its tolerance.
+inline void expectPeaksNear(const Peaks& ours, const Peaks& ref, double midspan_tolerance,
+                            double body_tolerance) {
+    ::testing::Test::RecordProperty("midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
+    ::testing::Test::RecordProperty("body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
+    EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, midspan_tolerance) << ours.midspan_m << " vs " << ref.midspan_m;
+    EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, body_tolerance) << ours.body_mps2 << " vs " << ref.body_mps2;
+}
+
+// A single crossing of the beam at kSpeed from its first support, sampled at 2 kHz.
+inline RunSettings makeCrossingSettings() {
+    RunSettings r;
+    r.placement.speed_m_s = kSpeed;
+    r.placement.front_x0_m = 0;
+    r.free_vibration_s = 0;
+    r.output_rate_hz = 2000;
+    return r;
 }
 
 inline Train readTestTrain(const char* name) {

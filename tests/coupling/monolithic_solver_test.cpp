@@ -17,11 +17,7 @@ namespace tb {
 namespace {
 
 RunSettings makeSettings() {
-    RunSettings r;
-    r.placement.speed_m_s = kSpeed;
-    r.placement.front_x0_m = 0;
-    r.free_vibration_s = 0;
-    r.output_rate_hz = 2000;
+    RunSettings r = makeCrossingSettings();
     r.integrator.accuracy = 1e-7;
     r.integrator.max_step_s = 1e-3;
     return r;
@@ -34,10 +30,7 @@ TEST(MonolithicSolver, SprungMassOnBeamMatchesPerfectContactReference) {
     const ModalBridge beam = makeBeam();
     const Results r = runMonolithic(readTestTrain("quarter_car_train.toml"), beam, makeSettings());
     const Peaks ours = calcPeaks(r, beam), ref = integrateReference(0);
-    RecordProperty("midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
-    RecordProperty("body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
-    EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, 0.01) << ours.midspan_m << " vs " << ref.midspan_m;
-    EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, 0.01) << ours.body_mps2 << " vs " << ref.body_mps2;
+    expectPeaksNear(ours, ref, 0.01, 0.01);
     // The reference itself: above the static midspan deflection P L^3 / 48 EI
     // (2.21 mm), by the modest dynamic amplification of 100 km/h on this beam.
     const double w_static = kMv * kG * std::pow(kL, 3) / (48 * kEI);
@@ -55,10 +48,7 @@ TEST(MonolithicSolver, DampedCarOnAHeavyWheelsetMatchesTheRailFollowingReference
     const ModalBridge beam = makeBeam(0, 801);
     const Results r = runMonolithic(readTestTrain("damped_quarter_car_train.toml"), beam, makeSettings());
     const Peaks ours = calcPeaks(r, beam), ref = integrateRailFollowingReference(1000, 50e3);
-    RecordProperty("midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
-    RecordProperty("body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
-    EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, 0.01) << ours.midspan_m << " vs " << ref.midspan_m;
-    EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, 0.01) << ours.body_mps2 << " vs " << ref.body_mps2;
+    expectPeaksNear(ours, ref, 0.01, 0.01);
 }
 
 TEST(MonolithicSolver, SoftContactSpringMatchesReferenceWithTheSameSpring) {
@@ -70,10 +60,7 @@ TEST(MonolithicSolver, SoftContactSpringMatchesReferenceWithTheSameSpring) {
     s.contact.stiffness_N_m = 2e6;
     const Peaks ours = calcPeaks(runMonolithic(readTestTrain("quarter_car_train.toml"), beam, s), beam);
     const Peaks ref = integrateReference(4e6, 5e-6);
-    RecordProperty("midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
-    RecordProperty("body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
-    EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, 0.005) << ours.midspan_m << " vs " << ref.midspan_m;
-    EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, 0.005) << ours.body_mps2 << " vs " << ref.body_mps2;
+    expectPeaksNear(ours, ref, 0.005, 0.005);
 }
 
 TEST(MonolithicSolver, VehicleOnSoftSuspensionIsAMovingForce) {

@@ -12,11 +12,7 @@ namespace tb {
 namespace {
 
 RunSettings makeSettings() {
-    RunSettings r;
-    r.placement.speed_m_s = kSpeed;
-    r.placement.front_x0_m = 0;
-    r.free_vibration_s = 0;
-    r.output_rate_hz = 2000;
+    RunSettings r = makeCrossingSettings();
     r.staggered.step_s = 5e-4;
     return r;
 }
@@ -27,11 +23,8 @@ TEST(StaggeredSolver, SprungMassOnBeamMatchesPerfectContactReference) {
     const ModalBridge beam = makeBeam();
     const Results r = runStaggered(readTestTrain("quarter_car_train.toml"), beam, makeSettings());
     const Peaks ours = calcPeaks(r, beam), ref = integrateReference(0);
-    RecordProperty("midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
-    RecordProperty("body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
     // The acceptance is 1%; measured 0.09% and 0.06%.
-    EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, 0.003) << ours.midspan_m << " vs " << ref.midspan_m;
-    EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, 0.003) << ours.body_mps2 << " vs " << ref.body_mps2;
+    expectPeaksNear(ours, ref, 0.003, 0.003);
     EXPECT_EQ(r.unconverged_steps, 0);
     EXPECT_EQ(r.lost_contact_samples, 0);
 }
@@ -44,10 +37,7 @@ TEST(StaggeredSolver, DampedCarOnAHeavyWheelsetMatchesTheRailFollowingReference)
     const ModalBridge beam = makeBeam();
     const Results r = runStaggered(readTestTrain("damped_quarter_car_train.toml"), beam, makeSettings());
     const Peaks ours = calcPeaks(r, beam), ref = integrateRailFollowingReference(1000, 50e3);
-    RecordProperty("midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
-    RecordProperty("body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
-    EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, 0.002) << ours.midspan_m << " vs " << ref.midspan_m;
-    EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, 0.005) << ours.body_mps2 << " vs " << ref.body_mps2;
+    expectPeaksNear(ours, ref, 0.002, 0.005);
 }
 
 TEST(StaggeredSolver, AgreesWithTheMonolithicSolverOverTheWholeHistory) {
