@@ -33,6 +33,8 @@ add_library(trainbridge_core STATIC
   coupling/wheel_rail_contact.cpp
   coupling/rail_shapes.cpp
   coupling/train_wheels.cpp
+  coupling/rail_fit.cpp
+  coupling/held_wheelsets.cpp
   coupling/modal_bridge_force.cpp
   coupling/train_on_bridge.cpp
   solvers/results.cpp

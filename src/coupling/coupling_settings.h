@@ -7,9 +7,11 @@
 namespace tb {
 
 struct ContactSettings {
-    std::string law = "hertz";     // "hertz": linearised at each wheel's static load; "linear"
+    // "hertz": a spring linearised at each wheel's static load; "linear";
+    // "rigid": perfect contact, the rail holds the wheelsets (held_wheelsets.h).
+    std::string law = "rigid";
     double stiffness_N_m = 0;      // per wheel, for law = "linear"
-    double lateral_stiffness_N_m = 1e8;  // per wheel: the wheelset follows the rail laterally
+    double lateral_stiffness_N_m = 1e8;  // per wheel, contact springs: the wheelset follows the rail laterally
     double wheel_radius_m = 0;     // 0: the wheelset's centre height in its URDF
 };
 

@@ -2,14 +2,17 @@
 
 #include "coupling/wheel_rail_contact.h"
 
+#include <stdexcept>
+
 namespace tb {
 
 ModalBridgeForce::ModalBridgeForce(const SimTK::GeneralForceSubsystem& forces,
                                    const SimTK::SimbodyMatterSubsystem& matter,
                                    const ModalBridge& bridge, std::vector<WheelContact> wheels,
-                                   double speed_m_s, double front_x0_m)
+                                   double speed_m_s, double front_x0_m,
+                                   std::unique_ptr<const HeldWheelsets> held)
     : forces_(forces), matter_(matter), wheels_(std::move(wheels)),
-      speed_m_s_(speed_m_s), front_x0_m_(front_x0_m), rail_(bridge) {
+      speed_m_s_(speed_m_s), front_x0_m_(front_x0_m), rail_(bridge), held_(std::move(held)) {
     omega2_ = bridge.calcAngularFrequencies().cwiseAbs2();
     two_zeta_omega_ = bridge.calcModalDamping();
 }
@@ -21,6 +24,8 @@ void ModalBridgeForce::realizeTopology(SimTK::State& state) const {
     c.modal_force = Eigen::VectorXd::Zero(n);
     c.normal_N.assign(wheels_.size(), 0);
     c.lateral_N.assign(wheels_.size(), 0);
+    c.points.resize(wheels_.size());
+    c.rail_forces_N = Eigen::VectorXd::Zero(2 * wheels_.size());
     cache_ = forces_.allocateLazyCacheEntry(state, SimTK::Stage::Dynamics,
                                             new SimTK::Value<BridgeCouplingCache>(c));
 }
@@ -28,12 +33,19 @@ void ModalBridgeForce::realizeTopology(SimTK::State& state) const {
 namespace {
 
 // n values of a subsystem's z (or zdot) from `first` on, and back.
+// A State's z is one contiguous block; element access through SimTK's
+// vector helpers would cost a call per value.
 Eigen::VectorXd readSlice(const SimTK::Vector& z, int first, int n) {
+    if (z.hasContiguousData()) return Eigen::Map<const Eigen::VectorXd>(&z[0] + first, n);
     Eigen::VectorXd out(n);
     for (int i = 0; i < n; ++i) out[i] = z[first + i];
     return out;
 }
 void writeSlice(SimTK::Vector& z, int first, const Eigen::VectorXd& values) {
+    if (z.hasContiguousData()) {
+        Eigen::Map<Eigen::VectorXd>(&z[0] + first, values.size()) = values;
+        return;
+    }
     for (int i = 0; i < values.size(); ++i) z[first + i] = values[i];
 }
 
@@ -80,6 +92,7 @@ ModalBridgeForce::WheelRail ModalBridgeForce::calcWheelRail(const SimTK::State& 
 void ModalBridgeForce::calcForce(const SimTK::State& s,
                                  SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+    if (held_) return calcHeldForces(s, body_forces);
     const Eigen::VectorXd q = getModalCoordinates(s);
     BridgeCouplingCache& c = SimTK::Value<BridgeCouplingCache>::updDowncast(
                                  forces_.updCacheEntry(s, cache_)).upd();
@@ -109,6 +122,7 @@ const BridgeCouplingCache& ModalBridgeForce::getCouplingCache(const SimTK::State
 }
 
 void ModalBridgeForce::realizeAcceleration(const SimTK::State& s) const {
+    if (held_) return realizeHeldAcceleration(s);
     const Eigen::VectorXd q = getModalCoordinates(s), qdot = getModalVelocities(s);
     const Eigen::VectorXd qddot = getCouplingCache(s).modal_force -
                                   two_zeta_omega_.cwiseProduct(qdot) -
@@ -118,9 +132,126 @@ void ModalBridgeForce::realizeAcceleration(const SimTK::State& s) const {
     writeSlice(zdot, z0_ + getModeCount(), qddot);
 }
 
+std::vector<RailShapes::Point> ModalBridgeForce::findPoints(const SimTK::State& s) const {
+    std::vector<RailShapes::Point> points(getWheelCount());
+    for (int i = 0; i < getWheelCount(); ++i) points[i] = rail_.findPoint(wheels_[i].rail_line, findWheelX(s, i));
+    return points;
+}
+
+ModalBridgeForce::RailMotion ModalBridgeForce::calcRailMotion(const std::vector<RailShapes::Point>& points,
+                                                              const Eigen::VectorXd& q,
+                                                              const Eigen::VectorXd& qdot) const {
+    // Under a wheel moving at v: w' = phi q' + v phi_x q; w'' = phi q'' + 2 v phi_x q'.
+    const int n = points.size();
+    RailMotion m{Eigen::VectorXd(2 * n), Eigen::VectorXd(2 * n), Eigen::VectorXd(2 * n)};
+    for (int i = 0; i < n; ++i) {
+        const RailShapes::RailValue z = rail_.calcVertical(points[i], q), y = rail_.calcLateral(points[i], q);
+        const RailShapes::RailValue zd = rail_.calcVertical(points[i], qdot), yd = rail_.calcLateral(points[i], qdot);
+        m.u[2 * i] = z.w_m;
+        m.u[2 * i + 1] = y.w_m;
+        m.v[2 * i] = zd.w_m + speed_m_s_ * z.slope;
+        m.v[2 * i + 1] = yd.w_m + speed_m_s_ * y.slope;
+        m.convective_a[2 * i] = 2 * speed_m_s_ * zd.slope;
+        m.convective_a[2 * i + 1] = 2 * speed_m_s_ * yd.slope;
+    }
+    return m;
+}
+
+Eigen::VectorXd ModalBridgeForce::applyCarriedMass(const std::vector<RailShapes::Point>& points,
+                                                   const Eigen::VectorXd& x, Eigen::VectorXd& rail_x) const {
+    // Vehicle by vehicle, so that the shapes under its wheels come from
+    // memory once for both passes.
+    Eigen::VectorXd out = x;
+    rail_x.setZero(2 * getWheelCount());
+    for (int v = 0; v < held_->getVehicleCount(); ++v) {
+        const HeldWheelsets::Rows rows = held_->getRows(v);
+        bool on_bridge = false;
+        for (int i = rows.first / 2; i < (rows.first + rows.count) / 2; ++i) {
+            on_bridge = on_bridge || points[i].inverse_length_1_m != 0;
+            rail_x[2 * i] = rail_.calcVertical(points[i], x).w_m;
+            rail_x[2 * i + 1] = rail_.calcLateral(points[i], x).w_m;
+        }
+        if (!on_bridge) continue;
+        Eigen::VectorXd force = Eigen::VectorXd::Zero(rows.count);
+        held_->addInertiaForces(v, rail_x.segment(rows.first, rows.count), force);
+        for (int j = 0; j < rows.count / 2; ++j)
+            rail_.addLoad(points[rows.first / 2 + j], force[2 * j + 1], force[2 * j], out);
+    }
+    return out;
+}
+
+void ModalBridgeForce::calcHeldForces(const SimTK::State& s,
+                                      SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
+    BridgeCouplingCache& c = SimTK::Value<BridgeCouplingCache>::updDowncast(
+                                 forces_.updCacheEntry(s, cache_)).upd();
+    c.points = findPoints(s);
+    const RailMotion m = calcRailMotion(c.points, getModalCoordinates(s), getModalVelocities(s));
+    c.rail_convective_a = m.convective_a;
+    c.modal_force.setZero();
+    // Vehicle by vehicle, the rail's load read from the shapes just used for its motion.
+    for (int v = 0; v < held_->getVehicleCount(); ++v) {
+        const HeldWheelsets::Rows rows = held_->getRows(v);
+        held_->calcForces(v, s, matter_, m.u.segment(rows.first, rows.count), m.v.segment(rows.first, rows.count),
+                          m.convective_a.segment(rows.first, rows.count), body_forces,
+                          c.rail_forces_N.segment(rows.first, rows.count));
+        for (int i = rows.first / 2; i < (rows.first + rows.count) / 2; ++i)
+            rail_.addLoad(c.points[i], -c.rail_forces_N[2 * i + 1],
+                          -(c.rail_forces_N[2 * i] + wheels_[i].static_load_N), c.modal_force);
+    }
+    forces_.markCacheValueRealized(s, cache_);
+}
+
+void ModalBridgeForce::realizeHeldAcceleration(const SimTK::State& s) const {
+    BridgeCouplingCache& c = SimTK::Value<BridgeCouplingCache>::updDowncast(
+                                 forces_.updCacheEntry(s, cache_)).upd();
+    const Eigen::VectorXd q = getModalCoordinates(s), qdot = getModalVelocities(s);
+    const Eigen::VectorXd b = c.modal_force - two_zeta_omega_.cwiseProduct(qdot) - omega2_.cwiseProduct(q);
+    // The carried mass is symmetric positive semi-definite and small against
+    // the bridge's unit modal masses: conjugate gradients from the bridge
+    // alone reach 1e-6 in two or three products (each one pass over the
+    // wheels). The rail's acceleration under the wheels is kept alongside.
+    Eigen::VectorXd rail_a, rail_p;
+    Eigen::VectorXd qddot = b, r = b - applyCarriedMass(c.points, b, rail_a), p = r;
+    double rr = r.squaredNorm();
+    const double tolerance2 = 1e-12 * std::max(b.squaredNorm(), 1e-300);
+    for (int k = 0; rr > tolerance2; ++k) {
+        if (k == 100) throw std::runtime_error("the wheelsets' inertia on the bridge: conjugate gradients did not converge");
+        const Eigen::VectorXd Ap = applyCarriedMass(c.points, p, rail_p);
+        const double alpha = rr / p.dot(Ap);
+        qddot += alpha * p;
+        rail_a += alpha * rail_p;
+        r -= alpha * Ap;
+        const double rr_next = r.squaredNorm();
+        p = r + (rr_next / rr) * p;
+        rr = rr_next;
+    }
+    SimTK::Vector& zdot = forces_.updZDot(s);
+    writeSlice(zdot, z0_, qdot);
+    writeSlice(zdot, z0_ + getModeCount(), qddot);
+
+    // The wheel forces, now with the inertia of the wheelsets the rail accelerates.
+    rail_a += c.rail_convective_a;
+    Eigen::VectorXd force = c.rail_forces_N;
+    for (int v = 0; v < held_->getVehicleCount(); ++v) {
+        const HeldWheelsets::Rows rows = held_->getRows(v);
+        held_->addInertiaForces(v, rail_a.segment(rows.first, rows.count), force.segment(rows.first, rows.count));
+    }
+    c.wheels_off = 0;
+    for (int i = 0; i < getWheelCount(); ++i) {
+        c.normal_N[i] = wheels_[i].static_load_N + force[2 * i];
+        c.lateral_N[i] = force[2 * i + 1];
+        if (c.normal_N[i] < 0) ++c.wheels_off;
+    }
+}
+
 SimTK::Real ModalBridgeForce::calcPotentialEnergy(const SimTK::State& s) const {
     const Eigen::VectorXd q = getModalCoordinates(s);
     double e = 0.5 * omega2_.dot(q.cwiseAbs2());
+    if (held_) {
+        const Eigen::VectorXd u = calcRailMotion(findPoints(s), q, Eigen::VectorXd::Zero(q.size())).u;
+        for (int i = 0; i < getWheelCount(); ++i) e += wheels_[i].static_load_N * u[2 * i];
+        return e + held_->calcPotentialEnergy(s, matter_, u);
+    }
     for (int i = 0; i < getWheelCount(); ++i) {
         const WheelContact& w = wheels_[i];
         const WheelRail r = calcWheelRail(s, i, q);
@@ -132,7 +263,10 @@ SimTK::Real ModalBridgeForce::calcPotentialEnergy(const SimTK::State& s) const {
 }
 
 double ModalBridgeForce::calcBridgeKineticEnergy(const SimTK::State& s) const {
-    return 0.5 * getModalVelocities(s).squaredNorm();
+    const Eigen::VectorXd qdot = getModalVelocities(s);
+    double e = 0.5 * qdot.squaredNorm();
+    if (held_) e += held_->calcKineticEnergy(calcRailMotion(findPoints(s), getModalCoordinates(s), qdot).v);
+    return e;
 }
 
 }  // namespace tb

@@ -5,6 +5,9 @@
 // in one state vector. Each wheel presses on a rail line through a contact
 // spring (wheel_rail_contact.h) and is guided laterally by another; their
 // forces act on the wheelsets and, through the rail-line shapes, on the modes.
+// Or, with perfect contact (held_wheelsets.h), the rail carries the
+// wheelsets: their inertia joins the modal equations as a moving mass,
+// (I + Phi_c^T A Phi_c) qddot = ..., solved here by conjugate gradients.
 //
 // Axes: x along the bridge from its first abutment, y left, z up. The
 // vehicles' coordinates are measured in a frame that travels with the train
@@ -12,40 +15,50 @@
 #pragma once
 
 #include "bridge/modal_bridge.h"
+#include "coupling/held_wheelsets.h"
 #include "coupling/rail_shapes.h"
 
 #include <Eigen/Core>
 #include <Simbody.h>
 
+#include <memory>
 #include <vector>
 
 namespace tb {
 
 struct WheelContact {
-    SimTK::MobilizedBodyIndex wheelset;
+    SimTK::MobilizedBodyIndex wheelset;  // invalid when the rail holds the wheelsets
     SimTK::Vec3 station;    // contact point on the wheelset, from its centre of mass
     double x_ref_m = 0;     // along the travelling frame (the train's front at 0)
     double z_ref_m = 0;     // height of the contact point in the reference state
     double y_ref_m = 0;
     int rail_line = 0;      // in ModalBridge::rail_lines
     double static_load_N = 0;
-    double stiffness_N_m = 0;          // normal
-    double lateral_stiffness_N_m = 0;  // guidance
+    double stiffness_N_m = 0;          // normal (contact springs only)
+    double lateral_stiffness_N_m = 0;  // guidance (contact springs only)
 };
 
-// What the contact forces and the modal loads are at one state (Stage::Dynamics).
+// What the contact forces and the modal loads are at one state: from
+// Stage::Dynamics, and with held wheelsets the wheel forces from
+// Stage::Acceleration (they carry the wheelsets' inertia).
 struct BridgeCouplingCache {
-    Eigen::VectorXd modal_force;   // Phi^T P, per mode
+    Eigen::VectorXd modal_force;   // Phi^T P, per mode (held: without the wheelsets' inertia)
     std::vector<double> normal_N;  // per wheel, total (static + dynamic)
     std::vector<double> lateral_N; // per wheel, rail on wheel
-    int wheels_off = 0;            // wheels out of contact
+    int wheels_off = 0;            // wheels out of contact (held: that would lift off)
+    // Held wheelsets only: where each wheel is, and the rail's force on it
+    // (z, y per wheel) apart from the inertia of the modal acceleration.
+    std::vector<RailShapes::Point> points;
+    Eigen::VectorXd rail_forces_N;
+    Eigen::VectorXd rail_convective_a;  // the rail's acceleration under each wheel at zero qddot
 };
 
 class ModalBridgeForce : public SimTK::Force::Custom::Implementation {
 public:
     ModalBridgeForce(const SimTK::GeneralForceSubsystem& forces,
                      const SimTK::SimbodyMatterSubsystem& matter, const ModalBridge& bridge,
-                     std::vector<WheelContact> wheels, double speed_m_s, double front_x0_m);
+                     std::vector<WheelContact> wheels, double speed_m_s, double front_x0_m,
+                     std::unique_ptr<const HeldWheelsets> held = nullptr);
 
     // The modal coordinates and velocities of a state, and their ż.
     Eigen::VectorXd getModalCoordinates(const SimTK::State& s) const;
@@ -54,6 +67,7 @@ public:
     void setModalState(SimTK::State& s, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
     const BridgeCouplingCache& getCouplingCache(const SimTK::State& s) const;  // Stage::Dynamics
     double findWheelX(const SimTK::State& s, int wheel) const;
+    // The bridge's kinetic energy, with that of the wheelsets it carries when held.
     double calcBridgeKineticEnergy(const SimTK::State& s) const;
     int getModeCount() const { return omega2_.size(); }
     int getWheelCount() const { return wheels_.size(); }
@@ -75,6 +89,19 @@ private:
         double rail_z_m, compression_m, lateral_gap_m;
     };
     WheelRail calcWheelRail(const SimTK::State& s, int wheel, const Eigen::VectorXd& q) const;
+    // Held wheelsets: the rail under every wheel (z, y rows), and the modal
+    // equations' operator x + Phi_c^T A Phi_c x.
+    struct RailMotion {
+        Eigen::VectorXd u, v, convective_a;
+    };
+    std::vector<RailShapes::Point> findPoints(const SimTK::State& s) const;
+    RailMotion calcRailMotion(const std::vector<RailShapes::Point>& points, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& qdot) const;
+    // Also writes rail_x = Phi_c x.
+    Eigen::VectorXd applyCarriedMass(const std::vector<RailShapes::Point>& points, const Eigen::VectorXd& x,
+                                     Eigen::VectorXd& rail_x) const;
+    void calcHeldForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const;
+    void realizeHeldAcceleration(const SimTK::State& s) const;
 
     const SimTK::GeneralForceSubsystem& forces_;
     const SimTK::SimbodyMatterSubsystem& matter_;
@@ -82,6 +109,7 @@ private:
     double speed_m_s_, front_x0_m_;
     Eigen::VectorXd omega2_, two_zeta_omega_;
     RailShapes rail_;
+    std::unique_ptr<const HeldWheelsets> held_;
     // Set in realizeTopology: mutable because Simbody's topology hook is const.
     mutable SimTK::ZIndex z0_;
     mutable SimTK::CacheEntryIndex cache_;

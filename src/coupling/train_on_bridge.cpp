@@ -19,11 +19,13 @@ TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
                              const TrainPlacement& placement, const ContactSettings& contact)
     : matter_(system_), forces_(system_), layout_(calcTrainLayout(train, bridge, placement.track)) {
     const TrainLayout& layout = layout_;
+    const bool held = contact.law == "rigid";
     std::vector<std::vector<SimTK::MobilizedBodyIndex>> mobods;
     for (int v = 0; v < static_cast<int>(train.vehicles.size()); ++v) {
         // Travelling frame: x = 0 at the leading axle, x forward.
         const VehicleSpec& spec = train.types[train.vehicles[v].type].spec;
-        mobods.push_back(addVehicle(matter_, forces_, spec, layout.vehicle_origin_m[v]));
+        mobods.push_back(addVehicle(matter_, forces_, spec, layout.vehicle_origin_m[v], nullptr,
+                                    held ? WheelsetMobility::HeldByRail : WheelsetMobility::Free));
         car_bodies_.push_back(mobods.back()[spec.findCarBody()]);
     }
     std::vector<WheelContact> wheels;
@@ -38,13 +40,16 @@ TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
         w.z_ref_m = 0;  // rail level
         w.rail_line = t.rail_line;
         w.static_load_N = t.static_load_N;
-        w.stiffness_N_m = contact.law == "hertz" ? calcHertzStiffness(t.static_load_N, radius)
-                                                 : contact.stiffness_N_m;
-        w.lateral_stiffness_N_m = contact.lateral_stiffness_N_m;
+        if (!held) {
+            w.stiffness_N_m = contact.law == "hertz" ? calcHertzStiffness(t.static_load_N, radius)
+                                                     : contact.stiffness_N_m;
+            w.lateral_stiffness_N_m = contact.lateral_stiffness_N_m;
+        }
         wheels.push_back(w);
     }
-    auto* force = new ModalBridgeForce(forces_, matter_, bridge, std::move(wheels),
-                                       placement.speed_m_s, placement.front_x0_m);
+    auto* force = new ModalBridgeForce(forces_, matter_, bridge, std::move(wheels), placement.speed_m_s,
+                                       placement.front_x0_m,
+                                       held ? std::make_unique<const HeldWheelsets>(train, layout, mobods) : nullptr);
     SimTK::Force::Custom(forces_, force);  // takes ownership
     bridge_force_ = force;
     system_.realizeTopology();

@@ -1,8 +1,6 @@
 #include "solvers/rail_following_vehicle.h"
 
-#include "io/input_error.h"
-
-#include <Eigen/QR>
+#include "coupling/rail_fit.h"
 
 namespace tb {
 namespace {
@@ -32,30 +30,7 @@ RailFollowingVehicle::RailFollowingVehicle(const VehicleSpec& spec, const Linear
     : scheme_(scheme), wheel_count_(wheelsets.size()), free_(model.free), held_(model.held) {
     const int n = model.dofs.size();
     const std::vector<int> all = makeIndexRange(n);
-    // Contact Jacobian: rail-level contact points' (z, y) per held coordinate.
-    Eigen::MatrixXd contact(2 * wheel_count_, held_.size());
-    for (int j = 0; j < wheel_count_; ++j) {
-        const RigidBodySpec& ws = spec.bodies[wheelsets[j]];
-        const Eigen::MatrixXd J =
-            calcPointJacobian(spec, model, wheelsets[j], Eigen::Vector3d(ws.com_m.x(), contact_y_m[j], 0));
-        for (size_t h = 0; h < held_.size(); ++h) {
-            contact(2 * j, h) = J(2, held_[h]);
-            contact(2 * j + 1, h) = J(1, held_[h]);
-        }
-    }
-    // Every wheelset coordinate must move a contact point, or the rail could not hold it.
-    for (size_t h = 0; h < held_.size(); ++h)
-        if (contact.col(h).isZero(0)) {
-            const Dof d = model.dofs[held_[h]];
-            throw InputError(spec.file, 0, "wheelset '" + spec.bodies[d.body].name + "', coordinate " +
-                                               getAxisName(d.axis) +
-                                               ": the rail cannot hold it (the staggered solver keeps "
-                                               "wheelsets on the rail through y, z and rx only)");
-        }
-    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> fit(contact);
-    if (fit.rank() < static_cast<int>(held_.size()))
-        throw InputError(spec.file, 0, "the wheelsets' coordinates are not independent at the rails");
-    fit_ = fit.pseudoInverse();
+    fit_ = calcRailFit(spec, model, wheelsets, contact_y_m);
 
     M_ff_ = selectBlock(model.M, free_, free_);
     C_ff_ = selectBlock(model.C, free_, free_);

@@ -1,12 +1,9 @@
 // One vehicle of the staggered scheme: the linear model of eq. (1) about the
 // static equilibrium (vehicle/linear_model.h), its car body and bogies free,
-// its wheelsets following the rail (perfect contact, the study's assumption:
-// "the displacement of wheel set i ... is taken equal to that of the same
-// position on the structural member"). The wheelset coordinates that best
-// fit the rail motion under its wheels are imposed (least squares: a rigid
-// wheelset cannot follow two rails that move apart), and the force the rails
-// exert to impose them (eqs. 8-11: wheelset inertia and the suspension above
-// it) is shared between its wheels, least-norm. Advanced by Newmark-beta.
+// its wheelsets following the rail (perfect contact, coupling/rail_fit.h).
+// The force the rails exert to impose the wheelsets' motion (eqs. 8-11:
+// wheelset inertia and the suspension above it) is shared between the wheels
+// as rail_fit.h says. Advanced by Newmark-beta.
 #pragma once
 
 #include "solvers/newmark.h"

@@ -10,10 +10,13 @@
 
 namespace tb {
 
-// The monolithic solver's Simbody integrator.
+// The monolithic solver's Simbody integrator. The defaults suit perfect
+// contact: with the stiffest motion the bridge's highest mode, RK3 steps at
+// the samples' 2 ms within 0.4% of a converged run. A contact spring's
+// wheelset hop (~200 Hz) wants "rk-merson" (docs/coupling.md).
 struct IntegratorSettings {
-    std::string method = "rk-merson";  // "rk-merson", "rk3", "rk-feldberg", "verlet"
-    double accuracy = 1e-4;
+    std::string method = "rk3";  // "rk-merson", "rk3", "rk-feldberg", "verlet"
+    double accuracy = 1e-3;
     double max_step_s = 2e-3;
     double fixed_step_s = 0;           // > 0: no error control, this step
 };

@@ -81,12 +81,17 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
     if (const toml::table* c = root["contact"].as_table()) {
         r.checkKeys(*c, {"law", "stiffness_N_m", "lateral_stiffness_N_m", "wheel_radius_m"}, "[contact]");
         ContactSettings& k = s.run.contact;
-        k.law = r.get<std::string>(*c, "law", "hertz", "[contact]");
-        if (k.law != "hertz" && k.law != "linear")
-            r.fail(c->get("law"), "[contact] law: expected \"hertz\" or \"linear\"");
+        k.law = r.get<std::string>(*c, "law", k.law, "[contact]");
+        if (k.law != "hertz" && k.law != "linear" && k.law != "rigid")
+            r.fail(c->get("law"), "[contact] law: expected \"hertz\", \"linear\" or \"rigid\"");
         if (k.law == "linear") k.stiffness_N_m = r.requirePositive(*c, "stiffness_N_m", "[contact]");
         else if (c->get("stiffness_N_m"))
             r.fail(c->get("stiffness_N_m"), "[contact] stiffness_N_m is for law = \"linear\"; hertz computes it");
+        if (k.law == "rigid")
+            for (const char* key : {"lateral_stiffness_N_m", "wheel_radius_m"})
+                if (c->get(key))
+                    r.fail(c->get(key), std::string("[contact] ") + key +
+                                            " is for the contact springs; law = \"rigid\" has none");
         if (c->get("lateral_stiffness_N_m"))
             k.lateral_stiffness_N_m = r.requirePositive(*c, "lateral_stiffness_N_m", "[contact]", true);
         if (c->get("wheel_radius_m")) k.wheel_radius_m = r.requirePositive(*c, "wheel_radius_m", "[contact]");

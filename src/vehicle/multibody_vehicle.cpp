@@ -96,10 +96,17 @@ std::vector<VehicleCoordinate> addBody(SimTK::SimbodyMatterSubsystem& matter,
 std::vector<SimTK::MobilizedBodyIndex> addVehicle(SimTK::SimbodyMatterSubsystem& matter,
                                                   SimTK::GeneralForceSubsystem& forces,
                                                   const VehicleSpec& spec, double origin_x_m,
-                                                  std::vector<std::vector<VehicleCoordinate>>* coordinates) {
+                                                  std::vector<std::vector<VehicleCoordinate>>* coordinates,
+                                                  WheelsetMobility wheelsets) {
     const SimTK::Vec3 origin(origin_x_m, 0, 0);
+    const bool held = wheelsets == WheelsetMobility::HeldByRail;
     std::vector<SimTK::MobilizedBodyIndex> mobods;
     for (const RigidBodySpec& b : spec.bodies) {
+        if (held && b.is_wheelset) {
+            mobods.emplace_back();
+            if (coordinates) coordinates->emplace_back();
+            continue;
+        }
         const Eigen::Matrix3d& I = b.inertia_kgm2;
         const SimTK::Inertia inertia(SimTK::Vec3(I(0, 0), I(1, 1), I(2, 2)),
                                      SimTK::Vec3(I(0, 1), I(0, 2), I(1, 2)));
@@ -112,21 +119,28 @@ std::vector<SimTK::MobilizedBodyIndex> addVehicle(SimTK::SimbodyMatterSubsystem&
     }
 
     std::vector<SuspensionForce::Element> elements;
+    auto isHeld = [&](int body) { return held && body != VehicleSpec::kTrack && spec.bodies[body].is_wheelset; };
     for (const SpringDamperSpec& s : spec.springs) {
+        if (isHeld(s.parent) || isHeld(s.child)) continue;
         SuspensionForce::Element e;
-        auto attach = [&](int body, SimTK::MobilizedBodyIndex& index, SimTK::Vec3& station) {
-            index = body == VehicleSpec::kTrack ? SimTK::GroundIndex : mobods[body];
-            station = body == VehicleSpec::kTrack ? origin + toVec3(s.point_m)
-                                                  : toVec3(s.point_m - spec.bodies[body].com_m);
-        };
-        attach(s.parent, e.parent, e.station_on_parent);
-        attach(s.child, e.child, e.station_on_child);
+        const SpringEnd parent = findSpringEnd(spec, mobods, s.parent, s.point_m, origin_x_m);
+        const SpringEnd child = findSpringEnd(spec, mobods, s.child, s.point_m, origin_x_m);
+        e.parent = parent.body;
+        e.station_on_parent = parent.station;
+        e.child = child.body;
+        e.station_on_child = child.station;
         e.stiffness_N_m = toVec3(s.stiffness_N_m);
         e.damping_Ns_m = toVec3(s.damping_Ns_m);
         elements.push_back(e);
     }
     SimTK::Force::Custom(forces, new SuspensionForce(matter, std::move(elements)));
     return mobods;
+}
+
+SpringEnd findSpringEnd(const VehicleSpec& spec, const std::vector<SimTK::MobilizedBodyIndex>& mobods,
+                        int body, const Eigen::Vector3d& point_m, double origin_x_m) {
+    if (body == VehicleSpec::kTrack) return {SimTK::GroundIndex, SimTK::Vec3(origin_x_m, 0, 0) + toVec3(point_m)};
+    return {mobods[body], toVec3(point_m - spec.bodies[body].com_m)};
 }
 
 MultibodyVehicle::MultibodyVehicle(const VehicleSpec& spec)

@@ -24,11 +24,24 @@ struct VehicleCoordinate {
 // Adds a vehicle's bodies and its suspension force to a system, the
 // vehicle's track frame at `origin_x_m` along the system's x axis. Returns
 // the mobilized body of each spec body, in spec order, and, if asked, where
-// each of its coordinates is.
+// each of its coordinates is. With WheelsetMobility::HeldByRail the
+// wheelsets and the springs that touch them are left out (their entries
+// invalid): the rail moves them (coupling/held_wheelsets.h).
+enum class WheelsetMobility { Free, HeldByRail };
 std::vector<SimTK::MobilizedBodyIndex> addVehicle(
     SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
     const VehicleSpec& spec, double origin_x_m,
-    std::vector<std::vector<VehicleCoordinate>>* coordinates = nullptr);
+    std::vector<std::vector<VehicleCoordinate>>* coordinates = nullptr,
+    WheelsetMobility wheelsets = WheelsetMobility::Free);
+
+// Where a spring's end on `body` (or the track) attaches in such a system:
+// the mobilized body (Ground for the track) and the station on it.
+struct SpringEnd {
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Vec3 station;
+};
+SpringEnd findSpringEnd(const VehicleSpec& spec, const std::vector<SimTK::MobilizedBodyIndex>& mobods,
+                        int body, const Eigen::Vector3d& point_m, double origin_x_m);
 
 // One vehicle alone on a rigid track (modes, linearisation, free decay).
 class MultibodyVehicle {

@@ -18,8 +18,8 @@ void SuspensionForce::calcForce(const SimTK::State& state,
         const SimTK::Vec3 d = calcStretch(state, e);
         const SimTK::Vec3 v = C.findStationVelocityInGround(state, e.station_on_child) -
                               P.findStationVelocityInGround(state, e.station_on_parent);
-        SimTK::Vec3 f;  // on the child, in ground (= track) axes
-        for (int i = 0; i < 3; ++i) f[i] = -e.stiffness_N_m[i] * d[i] - e.damping_Ns_m[i] * v[i];
+        // On the child, in ground (= track) axes.
+        const SimTK::Vec3 f = calcSpringDamperForce(e.stiffness_N_m, e.damping_Ns_m, d, v);
         C.applyForceToBodyPoint(state, e.station_on_child, f, body_forces);
         P.applyForceToBodyPoint(state, e.station_on_parent, -f, body_forces);
     }
@@ -27,10 +27,7 @@ void SuspensionForce::calcForce(const SimTK::State& state,
 
 SimTK::Real SuspensionForce::calcPotentialEnergy(const SimTK::State& state) const {
     SimTK::Real pe = 0;
-    for (const Element& e : elements_) {
-        const SimTK::Vec3 d = calcStretch(state, e);
-        for (int i = 0; i < 3; ++i) pe += 0.5 * e.stiffness_N_m[i] * d[i] * d[i];
-    }
+    for (const Element& e : elements_) pe += calcSpringEnergy(e.stiffness_N_m, calcStretch(state, e));
     return pe;
 }
 

@@ -10,6 +10,16 @@
 
 namespace tb {
 
+// A spring-damper's force on its child end, per track axis: -k d - c v for
+// the stretch d (child minus parent) and its rate v; and its energy.
+inline SimTK::Vec3 calcSpringDamperForce(const SimTK::Vec3& k, const SimTK::Vec3& c,
+                                         const SimTK::Vec3& d, const SimTK::Vec3& v) {
+    return SimTK::Vec3(-k[0] * d[0] - c[0] * v[0], -k[1] * d[1] - c[1] * v[1], -k[2] * d[2] - c[2] * v[2]);
+}
+inline double calcSpringEnergy(const SimTK::Vec3& k, const SimTK::Vec3& d) {
+    return 0.5 * (k[0] * d[0] * d[0] + k[1] * d[1] * d[1] + k[2] * d[2] * d[2]);
+}
+
 class SuspensionForce : public SimTK::Force::Custom::Implementation {
 public:
     struct Element {

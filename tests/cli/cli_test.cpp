@@ -305,7 +305,11 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
         {"moving_load_step", "studs = []", "studs = []\n[moving_load]\nstep_s = 0.5",
          "[moving_load] step_s: a step above 0.1 s"},
         {"spectrum_point", "strains = []", "strains = []\nspectrum_point = \"quarter\"",
-         "[output] spectrum_point: 'quarter' is not one of [output] points"}};
+         "[output] spectrum_point: 'quarter' is not one of [output] points"},
+        {"unknown_contact_law", "law = \"hertz\"", "law = \"glued\"",
+         "[contact] law: expected \"hertz\", \"linear\" or \"rigid\""},
+        {"rigid_with_a_spring", "law = \"hertz\"", "law = \"rigid\"\nlateral_stiffness_N_m = 1e8",
+         "[contact] lateral_stiffness_N_m is for the contact springs; law = \"rigid\" has none"}};
     for (const Case& c : cases) {
         const std::string dir = ::testing::TempDir() + "/tb_bad_" + c.name;
         const Result r = run("run " + writeScenario(c.name, c.from, c.to) + " -o " + dir);

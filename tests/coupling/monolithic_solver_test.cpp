@@ -16,21 +16,27 @@
 namespace tb {
 namespace {
 
-RunSettings makeSettings() {
+// Tight integration, to compare physics; the contact law each test's own.
+RunSettings makeSettings(const std::string& law = "rigid") {
     RunSettings r = makeCrossingSettings();
+    r.contact.law = law;
+    r.integrator.method = "rk-merson";
     r.integrator.accuracy = 1e-7;
     r.integrator.max_step_s = 1e-3;
     return r;
 }
 
 TEST(MonolithicSolver, SprungMassOnBeamMatchesPerfectContactReference) {
-    // The default contact (Hertz, linearised at the static wheel load) in its
-    // perfect-contact limit: Yang & Yau's peak midspan deflection and the
-    // vehicle's peak acceleration within 1%.
+    // Perfect contact (the default) and the Hertz contact, linearised at the
+    // static wheel load, in its perfect-contact limit: Yang & Yau's peak
+    // midspan deflection and the vehicle's peak acceleration within 1%.
     const ModalBridge beam = makeBeam();
-    const Results r = runMonolithic(readTestTrain("quarter_car_train.toml"), beam, makeSettings());
-    const Peaks ours = calcPeaks(r, beam), ref = integrateReference(0);
-    expectPeaksNear(ours, ref, 0.01, 0.01);
+    const Peaks ref = integrateReference(0);
+    for (const char* law : {"rigid", "hertz"}) {
+        const Results r = runMonolithic(readTestTrain("quarter_car_train.toml"), beam, makeSettings(law));
+        SCOPED_TRACE(law);
+        expectPeaksNear(calcPeaks(r, beam), ref, 0.01, 0.01);
+    }
     // The reference itself: above the static midspan deflection P L^3 / 48 EI
     // (2.21 mm), by the modest dynamic amplification of 100 km/h on this beam.
     const double w_static = kMv * kG * std::pow(kL, 3) / (48 * kEI);
@@ -46,17 +52,54 @@ TEST(MonolithicSolver, DampedCarOnAHeavyWheelsetMatchesTheRailFollowingReference
     // near the wheelset's hop on its contact (240 Hz) drives it (with 0.125 m
     // nodes, 222 Hz: +4% on the body through the damper; docs/coupling.md).
     const ModalBridge beam = makeBeam(0, 801);
-    const Results r = runMonolithic(readTestTrain("damped_quarter_car_train.toml"), beam, makeSettings());
+    const Results r = runMonolithic(readTestTrain("damped_quarter_car_train.toml"), beam, makeSettings("hertz"));
     const Peaks ours = calcPeaks(r, beam), ref = integrateRailFollowingReference(1000, 50e3);
     expectPeaksNear(ours, ref, 0.01, 0.01);
+}
+
+TEST(MonolithicSolver, RailHeldWheelsetMatchesTheRailFollowingReference) {
+    // Perfect contact (law "rigid"): the wheelset is no body of the Simbody
+    // system, the rail carries its inertia. Against the same reference as
+    // above, on the coarse rail nodes (0.125 m) where the Hertz contact's hop
+    // costs 4%: with no contact spring there is no hop.
+    const ModalBridge beam = makeBeam(0, 201);
+    const RunSettings s = makeSettings("rigid");
+    const Results r = runMonolithic(readTestTrain("damped_quarter_car_train.toml"), beam, s);
+    const Peaks ours = calcPeaks(r, beam), ref = integrateRailFollowingReference(1000, 50e3);
+    expectPeaksNear(ours, ref, 0.005, 0.005);
+    EXPECT_EQ(r.lost_contact_samples, 0);
+}
+
+TEST(MonolithicSolver, RailHeldWheelsetIsAMassTheBridgeCarries) {
+    // At rest at 0.4 L, the bridge still, the suspension unstretched: the
+    // only force is the static wheel load P, and the rail under the wheel
+    // accelerates as a point of effective mass 1 / (phi . phi) carrying the
+    // wheelset: a = -P / (1 / (phi . phi) + m_w), phi the mass-normalised
+    // shapes there (each mode's q'' alone would be -phi_i P).
+    const ModalBridge beam = makeBeam(0);
+    TrainPlacement p;
+    p.speed_m_s = 0;
+    p.front_x0_m = 0.4 * kL;
+    ContactSettings rigid;
+    rigid.law = "rigid";
+    const TrainOnBridge system(readTestTrain("damped_quarter_car_train.toml"), beam, p, rigid);
+    const SimTK::State s = system.makeInitialState();
+    system.getSystem().realize(s, SimTK::Stage::Acceleration);
+    const Eigen::RowVectorXd phi = beam.calcVerticalShapesAt(0, p.front_x0_m);
+    const double a = phi.dot(system.getBridgeForce().getModalAccelerations(s));
+    double P = 0;
+    for (const TrainWheel& w : system.getLayout().wheels) P += w.static_load_N;
+    const double m_w = 1000, phi2 = phi.squaredNorm();  // damped_quarter_car.urdf's wheelset
+    EXPECT_NEAR(a / (-P / (1 / phi2 + m_w)), 1, 1e-8);
+    // The carried mass matters here: a is more than 1% below the bare -P phi.phi.
+    EXPECT_LT(a / (-P * phi2), 0.99);
 }
 
 TEST(MonolithicSolver, SoftContactSpringMatchesReferenceWithTheSameSpring) {
     // A contact soft enough to matter (2 x 2e6 N/m under a 5 kg wheelset):
     // the same physics integrated independently agrees to 0.5%.
     const ModalBridge beam = makeBeam();
-    RunSettings s = makeSettings();
-    s.contact.law = "linear";
+    RunSettings s = makeSettings("linear");
     s.contact.stiffness_N_m = 2e6;
     const Peaks ours = calcPeaks(runMonolithic(readTestTrain("quarter_car_train.toml"), beam, s), beam);
     const Peaks ref = integrateReference(4e6, 5e-6);
@@ -84,10 +127,9 @@ TEST(MonolithicSolver, VehicleOnSoftSuspensionIsAMovingForce) {
 }
 
 TEST(MonolithicSolver, RefiningTheAccuracyChangesPeaksByLessThanHalfAPercent) {
+    // The default integration (RK3, accuracy 1e-3, steps up to 2 ms) against RK-Merson at 1e-8.
     const ModalBridge beam = makeBeam(0.025);
-    RunSettings coarse = makeSettings(), fine = makeSettings();
-    coarse.integrator.accuracy = 1e-4;  // the default job's
-    coarse.integrator.max_step_s = 2e-3;
+    RunSettings coarse = makeCrossingSettings(), fine = makeSettings();
     fine.integrator.accuracy = 1e-8;
     const Train train = readTestTrain("quarter_car_train.toml");
     const Peaks a = calcPeaks(runMonolithic(train, beam, coarse), beam);
@@ -98,16 +140,17 @@ TEST(MonolithicSolver, RefiningTheAccuracyChangesPeaksByLessThanHalfAPercent) {
     EXPECT_NEAR(a.body_mps2 / b.body_mps2, 1, 0.005);
 }
 
-TEST(MonolithicSolver, UndampedVehicleStandingOnTheBridgeConservesEnergy) {
-    // At rest on the undamped beam, put down on it unloaded: the static loads'
-    // potential turns into bridge strain and kinetic energy, suspension and
-    // contact springs, and back (the wheel never lifts: the rail's downward
-    // acceleration stays below g).
+// At rest on the undamped beam, put down on it unloaded: the static loads'
+// potential turns into bridge strain and kinetic energy, suspension and
+// contact springs, and back. The largest drift of the total from its start,
+// relative to the energy that moves (the static load's work over its static
+// deflection, P w / 2).
+double calcEnergyDrift(const ContactSettings& contact) {
     const ModalBridge beam = makeBeam(0);
     TrainPlacement p;
     p.speed_m_s = 0;
     p.front_x0_m = 0.4 * kL;
-    const TrainOnBridge system(readTestTrain("quarter_car_train.toml"), beam, p, ContactSettings{});
+    const TrainOnBridge system(readTestTrain("quarter_car_train.toml"), beam, p, contact);
     SimTK::State s = system.makeInitialState();
     auto energy = [&](const SimTK::State& st) {
         system.getSystem().realize(st, SimTK::Stage::Dynamics);
@@ -123,10 +166,25 @@ TEST(MonolithicSolver, UndampedVehicleStandingOnTheBridgeConservesEnergy) {
         ts.stepTo(0.1 * k);
         drift = std::max(drift, std::abs(energy(integ.getState()) - e0));
     }
-    // The energy that moves: the static load's work over its static deflection, P w / 2.
-    const double scale = 0.5 * (kMv + kMw) * kG * 2.2e-3;
-    RecordProperty("relative_drift", std::to_string(drift / scale));
-    EXPECT_LT(drift / scale, 1e-6) << "drift " << drift << " J of " << scale << " J";
+    return drift / (0.5 * (kMv + kMw) * kG * 2.2e-3);
+}
+
+TEST(MonolithicSolver, UndampedVehicleStandingOnTheBridgeConservesEnergy) {
+    // On its Hertz contact. The wheel never lifts: the rail's downward acceleration stays below g.
+    ContactSettings hertz;
+    hertz.law = "hertz";
+    const double drift = calcEnergyDrift(hertz);
+    RecordProperty("relative_drift", std::to_string(drift));
+    EXPECT_LT(drift, 1e-6);
+}
+
+TEST(MonolithicSolver, UndampedVehicleHeldByTheRailConservesEnergy) {
+    // The same with the wheelset held: its kinetic energy rides with the bridge's.
+    ContactSettings rigid;
+    rigid.law = "rigid";
+    const double drift = calcEnergyDrift(rigid);
+    RecordProperty("relative_drift", std::to_string(drift));
+    EXPECT_LT(drift, 1e-6);
 }
 
 }  // namespace

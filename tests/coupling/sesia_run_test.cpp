@@ -31,12 +31,18 @@ protected:
                                                   ::testing::TempDir() + "/tb_sesia_cache"));
         train_ = new Train(readTrain(scenario_->train_file));
         monolithic_ = new Results(runMonolithic(*train_, *bridge_, scenario_->run));
+        RunSettings hertz = scenario_->run;
+        hertz.contact.law = "hertz";
+        hertz.integrator.method = "rk-merson";  // RK3's stability stops short of the wheelset's hop
+        hertz.integrator.accuracy = 1e-4;
+        hertz_ = new Results(runMonolithic(*train_, *bridge_, hertz));
         staggered_ = new Results(runStaggered(*train_, *bridge_, scenario_->run));
         moving_load_ = new Results(runMovingLoad(*train_, *bridge_, scenario_->run));
     }
     static void TearDownTestSuite() {
         delete moving_load_;
         delete staggered_;
+        delete hertz_;
         delete monolithic_;
         delete train_;
         delete bridge_;
@@ -45,12 +51,13 @@ protected:
     static Scenario* scenario_;
     static ModalBridge* bridge_;
     static Train* train_;
-    static Results *monolithic_, *staggered_, *moving_load_;
+    static Results *monolithic_, *hertz_, *staggered_, *moving_load_;  // hertz_: monolithic on contact springs
 };
 Scenario* SesiaDefaultJob::scenario_ = nullptr;
 ModalBridge* SesiaDefaultJob::bridge_ = nullptr;
 Train* SesiaDefaultJob::train_ = nullptr;
 Results* SesiaDefaultJob::monolithic_ = nullptr;
+Results* SesiaDefaultJob::hertz_ = nullptr;
 Results* SesiaDefaultJob::staggered_ = nullptr;
 Results* SesiaDefaultJob::moving_load_ = nullptr;
 
@@ -148,6 +155,41 @@ TEST_F(SesiaDefaultJob, StaggeredAgreesWithMonolithic) {
     expectClose(a, b, 0.03, "staggered vs monolithic", "car body");
     EXPECT_EQ(staggered_->unconverged_steps, 0);
     EXPECT_EQ(staggered_->lost_contact_samples, 0);
+}
+
+// The smallest wheel load over the run, as a fraction of the wheel's static load.
+double calcMinWheelLoadRatio(const Results& r) {
+    double lowest = INFINITY;
+    for (int w = 0; w < r.wheel_normal_N.cols(); ++w)
+        lowest = std::min(lowest, r.wheel_normal_N.col(w).minCoeff() / r.wheel_static_N[w]);
+    return lowest;
+}
+
+TEST_F(SesiaDefaultJob, PerfectContactTwoWaysAgree) {
+    // The default monolithic run (the rail holding the wheelsets) and the
+    // staggered scheme make the same assumption by different means (one
+    // state vector with the wheelsets' inertia as a moving mass on the modes;
+    // Newmark iterations between subsystems): they agree far inside the
+    // staggered acceptance, and on the wheel loads.
+    const Peaks a = calcPeaks(*monolithic_, *bridge_, *scenario_), b = calcPeaks(*staggered_, *bridge_, *scenario_);
+    expectClose(a, b, 0.001, "staggered vs perfect-contact monolithic", "displacement");
+    expectClose(a, b, 0.015, "staggered vs perfect-contact monolithic", "filtered");
+    expectClose(a, b, 0.002, "staggered vs perfect-contact monolithic", "car body");
+    const double rigid = calcMinWheelLoadRatio(*monolithic_), staggered = calcMinWheelLoadRatio(*staggered_);
+    RecordProperty("min_wheel_load_ratio perfect-contact monolithic", std::to_string(rigid));
+    RecordProperty("min_wheel_load_ratio staggered", std::to_string(staggered));
+    EXPECT_NEAR(rigid, staggered, 0.01);
+}
+
+TEST_F(SesiaDefaultJob, HertzContactReproducesPerfectContactOnBridgeAndCarBodies) {
+    // The 1% on the default contact's perfect-contact limit, on every
+    // bridge peak and the car bodies (the wheel loads differ: the wheelset
+    // hops on its Hertz spring, driven by the slope kinks of eq. (12) at the
+    // rail nodes; docs/coupling.md).
+    const Peaks hertz = calcPeaks(*hertz_, *bridge_, *scenario_), rigid = calcPeaks(*monolithic_, *bridge_, *scenario_);
+    expectClose(rigid, hertz, 0.01, "hertz vs perfect contact");
+    RecordProperty("min_wheel_load_ratio hertz", std::to_string(calcMinWheelLoadRatio(*hertz_)));
+    EXPECT_EQ(hertz_->lost_contact_samples, 0);
 }
 
 TEST_F(SesiaDefaultJob, MovingLoadAgreesWithBothOnTheBridge) {

@@ -45,6 +45,7 @@ TEST(StaggeredSolver, AgreesWithTheMonolithicSolverOverTheWholeHistory) {
     const Train train = readTestTrain("quarter_car_train.toml");
     RunSettings s = makeSettings();
     s.free_vibration_s = 0.5;
+    s.integrator.method = "rk-merson";
     s.integrator.accuracy = 1e-7;
     s.integrator.max_step_s = 1e-3;
     const Results a = runMonolithic(train, beam, s), b = runStaggered(train, beam, s);
@@ -57,7 +58,7 @@ TEST(StaggeredSolver, AgreesWithTheMonolithicSolverOverTheWholeHistory) {
     RecordProperty("worst_deflection_difference_of_peak", std::to_string(worst));
     RecordProperty("worst_body_acceleration_difference_of_peak", std::to_string(body));
     EXPECT_LT(worst, 0.0005);  // measured 0.004%
-    EXPECT_LT(body, 0.01);     // measured 0.6%: the monolithic contact feels the rail nodes' kinks
+    EXPECT_LT(body, 0.001);    // measured 0.02% (perfect contact in both; 0.6% on a Hertz contact, whose hop the rail nodes' kinks drive)
     // Wheel loads: static plus the rail's reaction, the same in both.
     const double load = (a.wheel_normal_N - b.wheel_normal_N).cwiseAbs().maxCoeff() / a.wheel_static_N[0];
     EXPECT_LT(load, 0.005);

@@ -1,0 +1,82 @@
+// Perfect contact in the monolithic system ([contact] law = "rigid"): the
+// wheelsets are not bodies of the Simbody system. The rail under their wheels
+// prescribes their coordinates (coupling/rail_fit.h), so what is left of
+// them is their inertia, which the rail carries as a moving mass, and the
+// springs that join them to the bogies, which act on the bogies from here.
+// Without the wheelset's hop on a contact spring (~200 Hz) the integrator's
+// step is set by the bridge's and the bogies' own frequencies.
+//
+// Rail motion and forces come two rows per wheel, z up then y left, wheel by
+// wheel in TrainLayout order. The wheelsets' motion is small (the bridge's),
+// so their kinematics is the linear one of vehicle/linear_model.h.
+#pragma once
+
+#include "coupling/train_wheels.h"
+#include "vehicle/consist.h"
+
+#include <Eigen/Core>
+#include <Simbody.h>
+
+#include <vector>
+
+namespace tb {
+
+class HeldWheelsets {
+public:
+    // mobods[v][b]: the mobilized body of body b of vehicle v (invalid for its wheelsets).
+    HeldWheelsets(const Train& train, const TrainLayout& layout,
+                  const std::vector<std::vector<SimTK::MobilizedBodyIndex>>& mobods);
+
+    // Vehicle v's rows in the rail vectors.
+    struct Rows {
+        int first, count;
+    };
+    int getVehicleCount() const { return vehicles_.size(); }
+    Rows getRows(int v) const { return {vehicles_[v].first_row, static_cast<int>(vehicles_[v].fit.cols())}; }
+
+    // For vehicle v, on its rows: the springs' forces on the bogies, added to
+    // body_forces, and the force of the rail on each wheel apart from the
+    // part that accelerates the wheelsets with the rail (addInertiaForces):
+    // rail_accel_convective is the rail's acceleration under each wheel at
+    // zero modal acceleration.
+    using ConstRef = Eigen::Ref<const Eigen::VectorXd>;
+    void calcForces(int v, const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter,
+                    ConstRef rail_u, ConstRef rail_v, ConstRef rail_accel_convective,
+                    SimTK::Vector_<SimTK::SpatialVec>& body_forces, Eigen::Ref<Eigen::VectorXd> rail_forces_N) const;
+    // For vehicle v's rows: rail_forces_N += the force that gives its
+    // wheelsets the rail's acceleration rail_a (fit^T M fit rail_a).
+    void addInertiaForces(int v, ConstRef rail_a, Eigen::Ref<Eigen::VectorXd> rail_forces_N) const {
+        rail_forces_N.noalias() += vehicles_[v].contact_mass * rail_a;
+    }
+
+    double calcKineticEnergy(const Eigen::VectorXd& rail_v) const;
+    double calcPotentialEnergy(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter,
+                               const Eigen::VectorXd& rail_u) const;
+
+private:
+    // A suspension element between a wheelset and a Simbody body (or the track).
+    struct Spring {
+        SimTK::MobilizedBodyIndex other;  // Ground for the track
+        SimTK::Vec3 station_on_other;
+        SimTK::Vec3 reference_m;          // where both ends are in the reference, ground frame
+        Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian;  // wheelset end per held coordinate
+        bool wheelset_is_child = true;
+        SimTK::Vec3 stiffness_N_m, damping_Ns_m;
+    };
+    struct Vehicle {
+        int first_row = 0;             // in the rail vectors: 2 x its first wheel
+        Eigen::MatrixXd fit;           // held coordinates per rail motion (rail_fit.h)
+        Eigen::MatrixXd mass;          // held coordinates
+        Eigen::MatrixXd contact_mass;  // fit^T mass fit: rail force per rail acceleration
+        std::vector<Spring> springs;
+    };
+    struct Stretch {
+        SimTK::Vec3 d, v;  // child minus parent
+    };
+    Stretch calcStretch(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter,
+                        const Spring& spring, ConstRef held_u, ConstRef held_v) const;
+
+    std::vector<Vehicle> vehicles_;
+};
+
+}  // namespace tb
