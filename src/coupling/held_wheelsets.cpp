@@ -42,7 +42,7 @@ HeldWheelsets::HeldWheelsets(const Train& train, const TrainLayout& layout,
             sp.wheelset_is_child = child_held;
             const SpringEnd other = findSpringEnd(spec, mobods[v], child_held ? s.parent : s.child, s.point_m,
                                                   layout.vehicle_origin_m[v]);
-            sp.other = other.body;
+            sp.other = veh.bodies.add(other.body);
             sp.station_on_other = other.station;
             sp.reference_m = SimTK::Vec3(layout.vehicle_origin_m[v], 0, 0) + toVec3(s.point_m);
             const Eigen::MatrixXd J = calcPointJacobian(spec, model, child_held ? s.child : s.parent, s.point_m);
@@ -56,16 +56,15 @@ HeldWheelsets::HeldWheelsets(const Train& train, const TrainLayout& layout,
     }
 }
 
-HeldWheelsets::Stretch HeldWheelsets::calcStretch(const SimTK::State& s,
-                                                  const SimTK::SimbodyMatterSubsystem& matter,
+HeldWheelsets::Stretch HeldWheelsets::calcStretch(const std::vector<BodyMotion>& motions,
                                                   const Spring& spring, ConstRef held_u,
                                                   ConstRef held_v) const {
     const Eigen::Vector3d du = spring.jacobian * held_u, dv = spring.jacobian * held_v;
-    const SimTK::MobilizedBody& other = matter.getMobilizedBody(spring.other);
+    const BodyMotion& other = motions[spring.other];
     const SimTK::Vec3 wheelset_p = spring.reference_m + SimTK::Vec3(du.x(), du.y(), du.z());
     const SimTK::Vec3 wheelset_v(dv.x(), dv.y(), dv.z());
-    const SimTK::Vec3 other_p = other.findStationLocationInGround(s, spring.station_on_other);
-    const SimTK::Vec3 other_v = other.findStationVelocityInGround(s, spring.station_on_other);
+    const SimTK::Vec3 other_p = other.findStationLocation(spring.station_on_other);
+    const SimTK::Vec3 other_v = other.findStationVelocity(spring.station_on_other);
     const double sign = spring.wheelset_is_child ? 1 : -1;
     return {sign * (wheelset_p - other_p), sign * (wheelset_v - other_v)};
 }
@@ -77,11 +76,12 @@ void HeldWheelsets::calcForces(int v, const SimTK::State& s, const SimTK::Simbod
     const Vehicle& veh = vehicles_[v];
     const Eigen::VectorXd held_u = veh.fit * rail_u, held_v = veh.fit * rail_v;
     Eigen::VectorXd spring_force = Eigen::VectorXd::Zero(held_u.size());  // on the held coordinates
+    const std::vector<BodyMotion> motions = veh.bodies.findMotions(s, matter);
     for (const Spring& sp : veh.springs) {
-        const Stretch st = calcStretch(s, matter, sp, held_u, held_v);
+        const Stretch st = calcStretch(motions, sp, held_u, held_v);
         const SimTK::Vec3 f_child = calcSpringDamperForce(sp.stiffness_N_m, sp.damping_Ns_m, st.d, st.v);
         const SimTK::Vec3 f = (sp.wheelset_is_child ? 1.0 : -1.0) * f_child;  // on the wheelset
-        matter.getMobilizedBody(sp.other).applyForceToBodyPoint(s, sp.station_on_other, -f, body_forces);
+        body_forces[veh.bodies.getBody(sp.other)] -= motions[sp.other].calcStationForce(sp.station_on_other, f);
         spring_force += sp.jacobian.transpose() * Eigen::Vector3d(f[0], f[1], f[2]);
     }
     // The rail on the wheelsets: what accelerates them with it, less what the springs do.
@@ -103,8 +103,9 @@ double HeldWheelsets::calcPotentialEnergy(const SimTK::State& s, const SimTK::Si
     for (const Vehicle& veh : vehicles_) {
         const Eigen::VectorXd held_u = veh.fit * rail_u.segment(veh.first_row, veh.fit.cols());
         const Eigen::VectorXd zero = Eigen::VectorXd::Zero(held_u.size());
+        const std::vector<BodyMotion> motions = veh.bodies.findMotions(s, matter);
         for (const Spring& sp : veh.springs)
-            e += calcSpringEnergy(sp.stiffness_N_m, calcStretch(s, matter, sp, held_u, zero).d);
+            e += calcSpringEnergy(sp.stiffness_N_m, calcStretch(motions, sp, held_u, zero).d);
     }
     return e;
 }

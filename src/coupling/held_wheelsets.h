@@ -13,6 +13,7 @@
 
 #include "coupling/train_wheels.h"
 #include "vehicle/consist.h"
+#include "vehicle/suspension_force.h"
 
 #include <Eigen/Core>
 #include <Simbody.h>
@@ -56,7 +57,7 @@ public:
 private:
     // A suspension element between a wheelset and a Simbody body (or the track).
     struct Spring {
-        SimTK::MobilizedBodyIndex other;  // Ground for the track
+        int other;                        // slot of the other end's body (Ground for the track)
         SimTK::Vec3 station_on_other;
         SimTK::Vec3 reference_m;          // where both ends are in the reference, ground frame
         Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian;  // wheelset end per held coordinate
@@ -69,12 +70,13 @@ private:
         Eigen::MatrixXd mass;          // held coordinates
         Eigen::MatrixXd contact_mass;  // fit^T mass fit: rail force per rail acceleration
         std::vector<Spring> springs;
+        BodySlots bodies;              // the springs' other ends
     };
     struct Stretch {
         SimTK::Vec3 d, v;  // child minus parent
     };
-    Stretch calcStretch(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter,
-                        const Spring& spring, ConstRef held_u, ConstRef held_v) const;
+    Stretch calcStretch(const std::vector<BodyMotion>& motions, const Spring& spring, ConstRef held_u,
+                        ConstRef held_v) const;
 
     std::vector<Vehicle> vehicles_;
 };

@@ -1,33 +1,56 @@
 #include "vehicle/suspension_force.h"
 
+#include <algorithm>
+
 namespace tb {
 
-SimTK::Vec3 SuspensionForce::calcStretch(const SimTK::State& state, const Element& e) const {
-    const SimTK::MobilizedBody& P = matter_.getMobilizedBody(e.parent);
-    const SimTK::MobilizedBody& C = matter_.getMobilizedBody(e.child);
-    return C.findStationLocationInGround(state, e.station_on_child) -
-           P.findStationLocationInGround(state, e.station_on_parent);
+int BodySlots::add(SimTK::MobilizedBodyIndex body) {
+    const auto it = std::find(bodies_.begin(), bodies_.end(), body);
+    if (it != bodies_.end()) return it - bodies_.begin();
+    bodies_.push_back(body);
+    return bodies_.size() - 1;
+}
+
+std::vector<BodyMotion> BodySlots::findMotions(const SimTK::State& s,
+                                               const SimTK::SimbodyMatterSubsystem& matter) const {
+    std::vector<BodyMotion> motions;
+    motions.reserve(bodies_.size());
+    for (SimTK::MobilizedBodyIndex b : bodies_) motions.emplace_back(s, matter.getMobilizedBody(b));
+    return motions;
+}
+
+SuspensionForce::SuspensionForce(const SimTK::SimbodyMatterSubsystem& matter, std::vector<Element> elements)
+    : matter_(matter), elements_(std::move(elements)) {
+    for (const Element& e : elements_) slots_.emplace_back(bodies_.add(e.parent), bodies_.add(e.child));
+}
+
+SimTK::Vec3 SuspensionForce::calcStretch(const std::vector<BodyMotion>& motions, int k) const {
+    const Element& e = elements_[k];
+    return motions[slots_[k].second].findStationLocation(e.station_on_child) -
+           motions[slots_[k].first].findStationLocation(e.station_on_parent);
 }
 
 void SuspensionForce::calcForce(const SimTK::State& state,
                                 SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
-    for (const Element& e : elements_) {
-        const SimTK::MobilizedBody& P = matter_.getMobilizedBody(e.parent);
-        const SimTK::MobilizedBody& C = matter_.getMobilizedBody(e.child);
-        const SimTK::Vec3 d = calcStretch(state, e);
-        const SimTK::Vec3 v = C.findStationVelocityInGround(state, e.station_on_child) -
-                              P.findStationVelocityInGround(state, e.station_on_parent);
+    const std::vector<BodyMotion> motions = bodies_.findMotions(state, matter_);
+    for (size_t k = 0; k < elements_.size(); ++k) {
+        const Element& e = elements_[k];
+        const BodyMotion &P = motions[slots_[k].first], &C = motions[slots_[k].second];
+        const SimTK::Vec3 d = calcStretch(motions, k);
+        const SimTK::Vec3 v = C.findStationVelocity(e.station_on_child) - P.findStationVelocity(e.station_on_parent);
         // On the child, in ground (= track) axes.
         const SimTK::Vec3 f = calcSpringDamperForce(e.stiffness_N_m, e.damping_Ns_m, d, v);
-        C.applyForceToBodyPoint(state, e.station_on_child, f, body_forces);
-        P.applyForceToBodyPoint(state, e.station_on_parent, -f, body_forces);
+        body_forces[e.child] += C.calcStationForce(e.station_on_child, f);
+        body_forces[e.parent] -= P.calcStationForce(e.station_on_parent, f);
     }
 }
 
 SimTK::Real SuspensionForce::calcPotentialEnergy(const SimTK::State& state) const {
     SimTK::Real pe = 0;
-    for (const Element& e : elements_) pe += calcSpringEnergy(e.stiffness_N_m, calcStretch(state, e));
+    const std::vector<BodyMotion> motions = bodies_.findMotions(state, matter_);
+    for (size_t k = 0; k < elements_.size(); ++k)
+        pe += calcSpringEnergy(elements_[k].stiffness_N_m, calcStretch(motions, k));
     return pe;
 }
 

@@ -20,6 +20,35 @@ inline double calcSpringEnergy(const SimTK::Vec3& k, const SimTK::Vec3& d) {
     return 0.5 * (k[0] * d[0] * d[0] + k[1] * d[1] * d[1] + k[2] * d[2] * d[2]);
 }
 
+// A body's pose and velocity in ground, looked up once per realization: the
+// spring loops then place stations and apply forces without a State cache
+// lookup each (they were a tenth of a realization).
+struct BodyMotion {
+    SimTK::Transform X_GB;
+    SimTK::SpatialVec V_GB;
+    BodyMotion(const SimTK::State& s, const SimTK::MobilizedBody& body)
+        : X_GB(body.getBodyTransform(s)), V_GB(body.getBodyVelocity(s)) {}
+    SimTK::Vec3 findStationLocation(const SimTK::Vec3& station) const { return X_GB * station; }
+    SimTK::Vec3 findStationVelocity(const SimTK::Vec3& station) const {
+        return V_GB[1] + V_GB[0] % (X_GB.R() * station);
+    }
+    // A force at the station as body_forces hold it: about the body origin, ground axes.
+    SimTK::SpatialVec calcStationForce(const SimTK::Vec3& station, const SimTK::Vec3& f) const {
+        return SimTK::SpatialVec((X_GB.R() * station) % f, f);
+    }
+};
+
+// The distinct bodies a list of elements touches, and each end's place among them.
+class BodySlots {
+public:
+    int add(SimTK::MobilizedBodyIndex body);  // its slot
+    std::vector<BodyMotion> findMotions(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter) const;
+    SimTK::MobilizedBodyIndex getBody(int slot) const { return bodies_[slot]; }
+
+private:
+    std::vector<SimTK::MobilizedBodyIndex> bodies_;
+};
+
 class SuspensionForce : public SimTK::Force::Custom::Implementation {
 public:
     struct Element {
@@ -28,8 +57,7 @@ public:
         SimTK::Vec3 stiffness_N_m, damping_Ns_m;          // along track x, y, z
     };
 
-    SuspensionForce(const SimTK::SimbodyMatterSubsystem& matter, std::vector<Element> elements)
-        : matter_(matter), elements_(std::move(elements)) {}
+    SuspensionForce(const SimTK::SimbodyMatterSubsystem& matter, std::vector<Element> elements);
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                    SimTK::Vector_<SimTK::Vec3>& particle_forces,
@@ -37,10 +65,12 @@ public:
     SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
 
 private:
-    SimTK::Vec3 calcStretch(const SimTK::State& state, const Element& e) const;
+    SimTK::Vec3 calcStretch(const std::vector<BodyMotion>& motions, int element) const;
 
     const SimTK::SimbodyMatterSubsystem& matter_;
     std::vector<Element> elements_;
+    BodySlots bodies_;
+    std::vector<std::pair<int, int>> slots_;  // per element: parent's, child's
 };
 
 }  // namespace tb

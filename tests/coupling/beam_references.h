@@ -149,10 +149,11 @@ inline Peaks calcPeaks(const Results& r, const ModalBridge& b) {
 }
 
 // Records both ratios of ours to the reference and expects each within its tolerance.
+// `label` prefixes the recorded ratios when a test checks more than one run.
 inline void expectPeaksNear(const Peaks& ours, const Peaks& ref, double midspan_tolerance,
-                            double body_tolerance) {
-    ::testing::Test::RecordProperty("midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
-    ::testing::Test::RecordProperty("body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
+                            double body_tolerance, const std::string& label = "") {
+    ::testing::Test::RecordProperty(label + "midspan_ratio", std::to_string(ours.midspan_m / ref.midspan_m));
+    ::testing::Test::RecordProperty(label + "body_acceleration_ratio", std::to_string(ours.body_mps2 / ref.body_mps2));
     EXPECT_NEAR(ours.midspan_m / ref.midspan_m, 1, midspan_tolerance) << ours.midspan_m << " vs " << ref.midspan_m;
     EXPECT_NEAR(ours.body_mps2 / ref.body_mps2, 1, body_tolerance) << ours.body_mps2 << " vs " << ref.body_mps2;
 }
