@@ -103,7 +103,7 @@ double HeldWheelsets::calcPotentialEnergy(const SimTK::State& s, const SimTK::Si
     for (const Vehicle& veh : vehicles_) {
         const Eigen::VectorXd held_u = veh.fit * rail_u.segment(veh.first_row, veh.fit.cols());
         const Eigen::VectorXd zero = Eigen::VectorXd::Zero(held_u.size());
-        const std::vector<BodyMotion> motions = veh.bodies.findMotions(s, matter);
+        const std::vector<BodyMotion> motions = veh.bodies.findMotions(s, matter, false);  // positions suffice
         for (const Spring& sp : veh.springs)
             e += calcSpringEnergy(sp.stiffness_N_m, calcStretch(motions, sp, held_u, zero).d);
     }

@@ -36,16 +36,16 @@ public:
     Rows getRows(int v) const { return {vehicles_[v].first_row, static_cast<int>(vehicles_[v].fit.cols())}; }
 
     // For vehicle v, on its rows: the springs' forces on the bogies, added to
-    // body_forces, and the force of the rail on each wheel apart from the
-    // part that accelerates the wheelsets with the rail (addInertiaForces):
-    // rail_accel_convective is the rail's acceleration under each wheel at
-    // zero modal acceleration.
+    // body_forces, and the force of the rail on each wheel. That force
+    // includes the inertia of the rail's convective acceleration under the
+    // wheels (2 v phi_x qdot, rail_accel_convective) and leaves out the part
+    // from the modal acceleration, phi qddot, which addInertiaForces adds.
     using ConstRef = Eigen::Ref<const Eigen::VectorXd>;
     void calcForces(int v, const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter,
                     ConstRef rail_u, ConstRef rail_v, ConstRef rail_accel_convective,
                     SimTK::Vector_<SimTK::SpatialVec>& body_forces, Eigen::Ref<Eigen::VectorXd> rail_forces_N) const;
     // For vehicle v's rows: rail_forces_N += the force that gives its
-    // wheelsets the rail's acceleration rail_a (fit^T M fit rail_a).
+    // wheelsets a rail acceleration rail_a (fit^T M fit rail_a).
     void addInertiaForces(int v, ConstRef rail_a, Eigen::Ref<Eigen::VectorXd> rail_forces_N) const {
         rail_forces_N.noalias() += vehicles_[v].contact_mass * rail_a;
     }

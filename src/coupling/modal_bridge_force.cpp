@@ -22,12 +22,15 @@ void ModalBridgeForce::realizeTopology(SimTK::State& state) const {
     z0_ = forces_.allocateZ(state, SimTK::Vector(2 * n, 0.0));
     BridgeCouplingCache c;
     c.modal_force = Eigen::VectorXd::Zero(n);
-    c.normal_N.assign(wheels_.size(), 0);
-    c.lateral_N.assign(wheels_.size(), 0);
     c.points.resize(wheels_.size());
     c.rail_forces_N = Eigen::VectorXd::Zero(2 * wheels_.size());
     cache_ = forces_.allocateLazyCacheEntry(state, SimTK::Stage::Dynamics,
                                             new SimTK::Value<BridgeCouplingCache>(c));
+    WheelForces w;
+    w.normal_N.assign(wheels_.size(), 0);
+    w.lateral_N.assign(wheels_.size(), 0);
+    wheel_cache_ = forces_.allocateLazyCacheEntry(state, SimTK::Stage::Acceleration,
+                                                  new SimTK::Value<WheelForces>(w));
 }
 
 namespace {
@@ -97,15 +100,14 @@ void ModalBridgeForce::calcForce(const SimTK::State& s,
     BridgeCouplingCache& c = SimTK::Value<BridgeCouplingCache>::updDowncast(
                                  forces_.updCacheEntry(s, cache_)).upd();
     c.modal_force.setZero();
-    c.wheels_off = 0;
     for (int i = 0; i < getWheelCount(); ++i) {
         const WheelContact& w = wheels_[i];
         const WheelRail r = calcWheelRail(s, i, q);
         const NormalContact n = calcNormalContact(w.static_load_N, w.stiffness_N_m, r.compression_m);
         const double fy = w.lateral_stiffness_N_m * r.lateral_gap_m;  // rail on wheel
-        c.normal_N[i] = n.force_N;
-        c.lateral_N[i] = fy;
-        if (!n.in_contact) ++c.wheels_off;
+        c.points[i] = r.point;
+        c.rail_forces_N[2 * i] = n.force_N - w.static_load_N;
+        c.rail_forces_N[2 * i + 1] = fy;
         // The vehicle's coordinates already carry the static load against
         // gravity: the wheelset feels the change only. The rail feels all of it,
         // spread over the segment's two nodes by eq. (12).
@@ -121,15 +123,32 @@ const BridgeCouplingCache& ModalBridgeForce::getCouplingCache(const SimTK::State
     return SimTK::Value<BridgeCouplingCache>::downcast(forces_.getCacheEntry(s, cache_)).get();
 }
 
+const WheelForces& ModalBridgeForce::getWheelForces(const SimTK::State& s) const {
+    return SimTK::Value<WheelForces>::downcast(forces_.getCacheEntry(s, wheel_cache_)).get();
+}
+
 void ModalBridgeForce::realizeAcceleration(const SimTK::State& s) const {
-    if (held_) return realizeHeldAcceleration(s);
-    const Eigen::VectorXd q = getModalCoordinates(s), qdot = getModalVelocities(s);
-    const Eigen::VectorXd qddot = getCouplingCache(s).modal_force -
-                                  two_zeta_omega_.cwiseProduct(qdot) -
-                                  omega2_.cwiseProduct(q);
+    const BridgeCouplingCache& c = getCouplingCache(s);
+    const Eigen::VectorXd qdot = getModalVelocities(s);
+    Eigen::VectorXd rail_forces = c.rail_forces_N, qddot;
+    if (held_) {
+        qddot = realizeHeldAcceleration(s, rail_forces);
+    } else {
+        qddot = c.modal_force - two_zeta_omega_.cwiseProduct(qdot) - omega2_.cwiseProduct(getModalCoordinates(s));
+    }
     SimTK::Vector& zdot = forces_.updZDot(s);
     writeSlice(zdot, z0_, qdot);
     writeSlice(zdot, z0_ + getModeCount(), qddot);
+
+    WheelForces& w = SimTK::Value<WheelForces>::updDowncast(forces_.updCacheEntry(s, wheel_cache_)).upd();
+    w.wheels_off = 0;
+    for (int i = 0; i < getWheelCount(); ++i) {
+        w.normal_N[i] = wheels_[i].static_load_N + rail_forces[2 * i];
+        w.lateral_N[i] = rail_forces[2 * i + 1];
+        // A contact spring's wheel carries nothing when it lifts; a held one would pull.
+        if (w.normal_N[i] <= 0) ++w.wheels_off;
+    }
+    forces_.markCacheValueRealized(s, wheel_cache_);
 }
 
 std::vector<RailShapes::Point> ModalBridgeForce::findPoints(const SimTK::State& s) const {
@@ -186,7 +205,6 @@ void ModalBridgeForce::calcHeldForces(const SimTK::State& s,
                                  forces_.updCacheEntry(s, cache_)).upd();
     c.points = findPoints(s);
     const RailMotion m = calcRailMotion(c.points, getModalCoordinates(s), getModalVelocities(s));
-    c.rail_convective_a = m.convective_a;
     c.modal_force.setZero();
     // Vehicle by vehicle, the rail's load read from the shapes just used for its motion.
     for (int v = 0; v < held_->getVehicleCount(); ++v) {
@@ -201,15 +219,16 @@ void ModalBridgeForce::calcHeldForces(const SimTK::State& s,
     forces_.markCacheValueRealized(s, cache_);
 }
 
-void ModalBridgeForce::realizeHeldAcceleration(const SimTK::State& s) const {
-    BridgeCouplingCache& c = SimTK::Value<BridgeCouplingCache>::updDowncast(
-                                 forces_.updCacheEntry(s, cache_)).upd();
-    const Eigen::VectorXd q = getModalCoordinates(s), qdot = getModalVelocities(s);
-    const Eigen::VectorXd b = c.modal_force - two_zeta_omega_.cwiseProduct(qdot) - omega2_.cwiseProduct(q);
+Eigen::VectorXd ModalBridgeForce::realizeHeldAcceleration(const SimTK::State& s,
+                                                          Eigen::VectorXd& rail_forces_N) const {
+    const BridgeCouplingCache& c = getCouplingCache(s);
+    const Eigen::VectorXd b = c.modal_force - two_zeta_omega_.cwiseProduct(getModalVelocities(s)) -
+                              omega2_.cwiseProduct(getModalCoordinates(s));
     // The carried mass is symmetric positive semi-definite and small against
     // the bridge's unit modal masses: conjugate gradients from the bridge
     // alone reach 1e-6 in two or three products (each one pass over the
-    // wheels). The rail's acceleration under the wheels is kept alongside.
+    // wheels). Phi_c qddot, the rail's acceleration under the wheels from
+    // the modes, is kept alongside.
     Eigen::VectorXd rail_a, rail_p;
     Eigen::VectorXd qddot = b, r = b - applyCarriedMass(c.points, b, rail_a), p = r;
     double rr = r.squaredNorm();
@@ -225,23 +244,12 @@ void ModalBridgeForce::realizeHeldAcceleration(const SimTK::State& s) const {
         p = r + (rr_next / rr) * p;
         rr = rr_next;
     }
-    SimTK::Vector& zdot = forces_.updZDot(s);
-    writeSlice(zdot, z0_, qdot);
-    writeSlice(zdot, z0_ + getModeCount(), qddot);
-
-    // The wheel forces, now with the inertia of the wheelsets the rail accelerates.
-    rail_a += c.rail_convective_a;
-    Eigen::VectorXd force = c.rail_forces_N;
+    // The convective part of the rail's acceleration is in rail_forces_N already.
     for (int v = 0; v < held_->getVehicleCount(); ++v) {
         const HeldWheelsets::Rows rows = held_->getRows(v);
-        held_->addInertiaForces(v, rail_a.segment(rows.first, rows.count), force.segment(rows.first, rows.count));
+        held_->addInertiaForces(v, rail_a.segment(rows.first, rows.count), rail_forces_N.segment(rows.first, rows.count));
     }
-    c.wheels_off = 0;
-    for (int i = 0; i < getWheelCount(); ++i) {
-        c.normal_N[i] = wheels_[i].static_load_N + force[2 * i];
-        c.lateral_N[i] = force[2 * i + 1];
-        if (c.normal_N[i] < 0) ++c.wheels_off;
-    }
+    return qddot;
 }
 
 SimTK::Real ModalBridgeForce::calcPotentialEnergy(const SimTK::State& s) const {

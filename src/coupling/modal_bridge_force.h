@@ -38,19 +38,22 @@ struct WheelContact {
     double lateral_stiffness_N_m = 0;  // guidance (contact springs only)
 };
 
-// What the contact forces and the modal loads are at one state: from
-// Stage::Dynamics, and with held wheelsets the wheel forces from
-// Stage::Acceleration (they carry the wheelsets' inertia).
+// The loads between the vehicles and the rails at one state (Stage::Dynamics).
 struct BridgeCouplingCache {
-    Eigen::VectorXd modal_force;   // Phi^T P, per mode (held: without the wheelsets' inertia)
-    std::vector<double> normal_N;  // per wheel, total (static + dynamic)
-    std::vector<double> lateral_N; // per wheel, rail on wheel
-    int wheels_off = 0;            // wheels out of contact (held: that would lift off)
-    // Held wheelsets only: where each wheel is, and the rail's force on it
-    // (z, y per wheel) apart from the inertia of the modal acceleration.
-    std::vector<RailShapes::Point> points;
+    Eigen::VectorXd modal_force;        // Phi^T P, per mode (held: without the term in qddot)
+    std::vector<RailShapes::Point> points;  // where each wheel is
+    // The rail's dynamic force on each wheel (z up, y left per wheel; the
+    // static load not included). Held wheelsets: without the part that
+    // gives them the modal acceleration's rail acceleration, Phi_c qddot.
     Eigen::VectorXd rail_forces_N;
-    Eigen::VectorXd rail_convective_a;  // the rail's acceleration under each wheel at zero qddot
+};
+
+// The wheel forces (Stage::Acceleration: with held wheelsets they carry
+// the inertia of the modal acceleration).
+struct WheelForces {
+    std::vector<double> normal_N;   // per wheel, total (static + dynamic)
+    std::vector<double> lateral_N;  // per wheel, rail on wheel
+    int wheels_off = 0;             // out of contact (held: that would pull on the rail)
 };
 
 class ModalBridgeForce : public SimTK::Force::Custom::Implementation {
@@ -66,6 +69,7 @@ public:
     Eigen::VectorXd getModalAccelerations(const SimTK::State& s) const;  // Stage::Acceleration
     void setModalState(SimTK::State& s, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
     const BridgeCouplingCache& getCouplingCache(const SimTK::State& s) const;  // Stage::Dynamics
+    const WheelForces& getWheelForces(const SimTK::State& s) const;            // Stage::Acceleration
     double findWheelX(const SimTK::State& s, int wheel) const;
     // The bridge's kinetic energy, with that of the wheelsets it carries when held.
     double calcBridgeKineticEnergy(const SimTK::State& s) const;
@@ -101,7 +105,8 @@ private:
     Eigen::VectorXd applyCarriedMass(const std::vector<RailShapes::Point>& points, const Eigen::VectorXd& x,
                                      Eigen::VectorXd& rail_x) const;
     void calcHeldForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const;
-    void realizeHeldAcceleration(const SimTK::State& s) const;
+    // The modal accelerations, and the rail's force on each wheel with their part in them.
+    Eigen::VectorXd realizeHeldAcceleration(const SimTK::State& s, Eigen::VectorXd& rail_forces_N) const;
 
     const SimTK::GeneralForceSubsystem& forces_;
     const SimTK::SimbodyMatterSubsystem& matter_;
@@ -112,7 +117,7 @@ private:
     std::unique_ptr<const HeldWheelsets> held_;
     // Set in realizeTopology: mutable because Simbody's topology hook is const.
     mutable SimTK::ZIndex z0_;
-    mutable SimTK::CacheEntryIndex cache_;
+    mutable SimTK::CacheEntryIndex cache_, wheel_cache_;
 };
 
 }  // namespace tb

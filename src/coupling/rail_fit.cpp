@@ -28,7 +28,9 @@ Eigen::MatrixXd calcRailFit(const VehicleSpec& spec, const LinearVehicleModel& m
             throw InputError(spec.file, 0, "wheelset '" + spec.bodies[d.body].name + "', coordinate " +
                                                getAxisName(d.axis) +
                                                ": the rail cannot hold it (perfect contact keeps "
-                                               "wheelsets on the rail through y, z and rx only)");
+                                               "wheelsets on the rail through y, z and rx only; the "
+                                               "monolithic solver's [contact] law = \"hertz\" lets "
+                                               "a wheelset move freely)");
         }
     const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> fit(contact);
     if (fit.rank() < static_cast<int>(held.size()))

@@ -89,7 +89,7 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
             r.carbody_vertical_mps2(k, v) = a[2];
             r.carbody_lateral_mps2(k, v) = a[1];
         }
-        const BridgeCouplingCache& c = force.getCouplingCache(s);
+        const WheelForces& c = force.getWheelForces(s);
         for (int w = 0; w < wheels; ++w) {
             r.wheel_normal_N(k, w) = c.normal_N[w];
             r.wheel_lateral_N(k, w) = c.lateral_N[w];

@@ -12,10 +12,11 @@ int BodySlots::add(SimTK::MobilizedBodyIndex body) {
 }
 
 std::vector<BodyMotion> BodySlots::findMotions(const SimTK::State& s,
-                                               const SimTK::SimbodyMatterSubsystem& matter) const {
+                                               const SimTK::SimbodyMatterSubsystem& matter,
+                                               bool with_velocity) const {
     std::vector<BodyMotion> motions;
     motions.reserve(bodies_.size());
-    for (SimTK::MobilizedBodyIndex b : bodies_) motions.emplace_back(s, matter.getMobilizedBody(b));
+    for (SimTK::MobilizedBodyIndex b : bodies_) motions.emplace_back(s, matter.getMobilizedBody(b), with_velocity);
     return motions;
 }
 
@@ -48,7 +49,7 @@ void SuspensionForce::calcForce(const SimTK::State& state,
 
 SimTK::Real SuspensionForce::calcPotentialEnergy(const SimTK::State& state) const {
     SimTK::Real pe = 0;
-    const std::vector<BodyMotion> motions = bodies_.findMotions(state, matter_);
+    const std::vector<BodyMotion> motions = bodies_.findMotions(state, matter_, false);  // positions suffice
     for (size_t k = 0; k < elements_.size(); ++k)
         pe += calcSpringEnergy(elements_[k].stiffness_N_m, calcStretch(motions, k));
     return pe;

@@ -26,8 +26,10 @@ inline double calcSpringEnergy(const SimTK::Vec3& k, const SimTK::Vec3& d) {
 struct BodyMotion {
     SimTK::Transform X_GB;
     SimTK::SpatialVec V_GB;
-    BodyMotion(const SimTK::State& s, const SimTK::MobilizedBody& body)
-        : X_GB(body.getBodyTransform(s)), V_GB(body.getBodyVelocity(s)) {}
+    // Pose and velocity (Stage::Velocity), or the pose alone with zero velocity (Stage::Position).
+    BodyMotion(const SimTK::State& s, const SimTK::MobilizedBody& body, bool with_velocity = true)
+        : X_GB(body.getBodyTransform(s)),
+          V_GB(with_velocity ? body.getBodyVelocity(s) : SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0))) {}
     SimTK::Vec3 findStationLocation(const SimTK::Vec3& station) const { return X_GB * station; }
     SimTK::Vec3 findStationVelocity(const SimTK::Vec3& station) const {
         return V_GB[1] + V_GB[0] % (X_GB.R() * station);
@@ -42,7 +44,8 @@ struct BodyMotion {
 class BodySlots {
 public:
     int add(SimTK::MobilizedBodyIndex body);  // its slot
-    std::vector<BodyMotion> findMotions(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter) const;
+    std::vector<BodyMotion> findMotions(const SimTK::State& s, const SimTK::SimbodyMatterSubsystem& matter,
+                                        bool with_velocity = true) const;
     SimTK::MobilizedBodyIndex getBody(int slot) const { return bodies_[slot]; }
 
 private:

@@ -35,7 +35,8 @@ TEST(MonolithicSolver, SprungMassOnBeamMatchesPerfectContactReference) {
     for (const char* law : {"rigid", "hertz"}) {
         const Results r = runMonolithic(readTestTrain("quarter_car_train.toml"), beam, makeSettings(law));
         SCOPED_TRACE(law);
-        expectPeaksNear(calcPeaks(r, beam), ref, 0.01, 0.01, std::string(law) + "_");
+        // The acceptance is 1%; measured 0.09% and 0.08% (perfect), 0.09% and 0.15% (Hertz).
+        expectPeaksNear(calcPeaks(r, beam), ref, 0.005, 0.005, std::string(law) + "_");
     }
     // The reference itself: above the static midspan deflection P L^3 / 48 EI
     // (2.21 mm), by the modest dynamic amplification of 100 km/h on this beam.

@@ -178,7 +178,8 @@ TEST_F(SesiaDefaultJob, PerfectContactTwoWaysAgree) {
     const double rigid = calcMinWheelLoadRatio(*monolithic_), staggered = calcMinWheelLoadRatio(*staggered_);
     RecordProperty("min_wheel_load_ratio perfect-contact monolithic", std::to_string(rigid));
     RecordProperty("min_wheel_load_ratio staggered", std::to_string(staggered));
-    EXPECT_NEAR(rigid, staggered, 0.01);
+    // The deepest unloading, 0.9% of the static load, within 5% of itself.
+    EXPECT_NEAR((1 - rigid) / (1 - staggered), 1, 0.05);
 }
 
 TEST_F(SesiaDefaultJob, HertzContactReproducesPerfectContactOnBridgeAndCarBodies) {

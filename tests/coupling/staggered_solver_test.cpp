@@ -64,6 +64,26 @@ TEST(StaggeredSolver, AgreesWithTheMonolithicSolverOverTheWholeHistory) {
     EXPECT_LT(load, 0.005);
 }
 
+TEST(StaggeredSolver, HeavyWheelsetLoadsAgreeWithTheMonolithicSolverHoldingIt) {
+    // A 1000 kg wheelset under a damped car, held to the rail by both
+    // solvers: its inertia under the rail's acceleration, convective part
+    // 2 v phi_x q' included, is in the wheel loads of each, computed two ways
+    // (Newmark's predicted rail motion; the monolithic carried-mass solve).
+    const ModalBridge beam = makeBeam(0.025);
+    const Train train = readTestTrain("damped_quarter_car_train.toml");
+    RunSettings s = makeSettings();
+    s.integrator.method = "rk-merson";
+    s.integrator.accuracy = 1e-7;
+    s.integrator.max_step_s = 5e-4;
+    s.staggered.step_s = 1e-4;
+    const Results a = runMonolithic(train, beam, s), b = runStaggered(train, beam, s);
+    const Eigen::MatrixXd da = a.wheel_normal_N.rowwise() - a.wheel_normal_N.row(0);  // dynamic part
+    const double difference = (a.wheel_normal_N - b.wheel_normal_N).cwiseAbs().maxCoeff() / da.cwiseAbs().maxCoeff();
+    RecordProperty("worst_load_difference_of_dynamic_peak", std::to_string(difference));
+    RecordProperty("dynamic_peak_of_static", std::to_string(da.cwiseAbs().maxCoeff() / a.wheel_static_N[0]));
+    EXPECT_LT(difference, 0.01);
+}
+
 TEST(StaggeredSolver, HalvingTheStepChangesPeaksByLessThanHalfAPercent) {
     const ModalBridge beam = makeBeam(0.025);
     const Train train = readTestTrain("quarter_car_train.toml");
