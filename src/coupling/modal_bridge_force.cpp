@@ -132,7 +132,7 @@ void ModalBridgeForce::realizeAcceleration(const SimTK::State& s) const {
     const Eigen::VectorXd qdot = getModalVelocities(s);
     Eigen::VectorXd rail_forces = c.rail_forces_N, qddot;
     if (held_) {
-        qddot = realizeHeldAcceleration(s, rail_forces);
+        qddot = calcHeldModalAccelerations(s, rail_forces);
     } else {
         qddot = c.modal_force - two_zeta_omega_.cwiseProduct(qdot) - omega2_.cwiseProduct(getModalCoordinates(s));
     }
@@ -219,7 +219,7 @@ void ModalBridgeForce::calcHeldForces(const SimTK::State& s,
     forces_.markCacheValueRealized(s, cache_);
 }
 
-Eigen::VectorXd ModalBridgeForce::realizeHeldAcceleration(const SimTK::State& s,
+Eigen::VectorXd ModalBridgeForce::calcHeldModalAccelerations(const SimTK::State& s,
                                                           Eigen::VectorXd& rail_forces_N) const {
     const BridgeCouplingCache& c = getCouplingCache(s);
     const Eigen::VectorXd b = c.modal_force - two_zeta_omega_.cwiseProduct(getModalVelocities(s)) -

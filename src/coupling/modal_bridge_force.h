@@ -106,7 +106,7 @@ private:
                                      Eigen::VectorXd& rail_x) const;
     void calcHeldForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const;
     // The modal accelerations, and the rail's force on each wheel with their part in them.
-    Eigen::VectorXd realizeHeldAcceleration(const SimTK::State& s, Eigen::VectorXd& rail_forces_N) const;
+    Eigen::VectorXd calcHeldModalAccelerations(const SimTK::State& s, Eigen::VectorXd& rail_forces_N) const;
 
     const SimTK::GeneralForceSubsystem& forces_;
     const SimTK::SimbodyMatterSubsystem& matter_;
