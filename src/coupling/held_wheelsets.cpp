@@ -28,8 +28,7 @@ HeldWheelsets::HeldWheelsets(const Train& train, const TrainLayout& layout,
             y.push_back(layout.wheels[w].y_m);
         }
         veh.fit = calcRailFit(spec, model, wheelsets, y);
-        veh.mass = selectBlock(model.M, model.held, model.held);
-        veh.contact_mass = veh.fit.transpose() * veh.mass * veh.fit;
+        veh.contact_mass = veh.fit.transpose() * selectBlock(model.M, model.held, model.held) * veh.fit;
 
         auto isWheelset = [&](int body) { return body != VehicleSpec::kTrack && spec.bodies[body].is_wheelset; };
         for (const SpringDamperSpec& s : spec.springs) {
@@ -85,7 +84,8 @@ void HeldWheelsets::calcForces(int v, const SimTK::State& s, const SimTK::Simbod
         spring_force += sp.jacobian.transpose() * Eigen::Vector3d(f[0], f[1], f[2]);
     }
     // The rail on the wheelsets: what accelerates them with it, less what the springs do.
-    rail_forces_N = veh.fit.transpose() * (veh.mass * (veh.fit * rail_accel_convective) - spring_force);
+    rail_forces_N = -veh.fit.transpose() * spring_force;
+    addInertiaForces(v, rail_accel_convective, rail_forces_N);
 }
 
 double HeldWheelsets::calcKineticEnergy(const Eigen::VectorXd& rail_v) const {

@@ -31,6 +31,8 @@ public:
     // Vehicle v's rows in the rail vectors.
     struct Rows {
         int first, count;
+        int getFirstWheel() const { return first / 2; }
+        int getEndWheel() const { return (first + count) / 2; }
     };
     int getVehicleCount() const { return vehicles_.size(); }
     Rows getRows(int v) const { return {vehicles_[v].first_row, static_cast<int>(vehicles_[v].fit.cols())}; }
@@ -67,8 +69,7 @@ private:
     struct Vehicle {
         int first_row = 0;             // in the rail vectors: 2 x its first wheel
         Eigen::MatrixXd fit;           // held coordinates per rail motion (rail_fit.h)
-        Eigen::MatrixXd mass;          // held coordinates
-        Eigen::MatrixXd contact_mass;  // fit^T mass fit: rail force per rail acceleration
+        Eigen::MatrixXd contact_mass;  // fit^T M fit, M the held coordinates' mass: rail force per rail acceleration
         std::vector<Spring> springs;
         BodySlots bodies;              // the springs' other ends
     };

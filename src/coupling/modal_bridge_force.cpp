@@ -112,9 +112,8 @@ void ModalBridgeForce::calcForce(const SimTK::State& s,
         // gravity: the wheelset feels the change only. The rail feels all of it,
         // spread over the segment's two nodes by eq. (12).
         matter_.getMobilizedBody(w.wheelset)
-            .applyForceToBodyPoint(s, w.station, SimTK::Vec3(0, fy, n.force_N - w.static_load_N),
-                                   body_forces);
-        rail_.addLoad(r.point, -fy, -n.force_N, c.modal_force);
+            .applyForceToBodyPoint(s, w.station, SimTK::Vec3(0, fy, c.rail_forces_N[2 * i]), body_forces);
+        rail_.addWheelLoad(r.point, w.static_load_N, c.rail_forces_N[2 * i], fy, c.modal_force);
     }
     forces_.markCacheValueRealized(s, cache_);
 }
@@ -160,18 +159,13 @@ std::vector<RailShapes::Point> ModalBridgeForce::findPoints(const SimTK::State& 
 ModalBridgeForce::RailMotion ModalBridgeForce::calcRailMotion(const std::vector<RailShapes::Point>& points,
                                                               const Eigen::VectorXd& q,
                                                               const Eigen::VectorXd& qdot) const {
-    // Under a wheel moving at v: w' = phi q' + v phi_x q; w'' = phi q'' + 2 v phi_x q'.
     const int n = points.size();
     RailMotion m{Eigen::VectorXd(2 * n), Eigen::VectorXd(2 * n), Eigen::VectorXd(2 * n)};
     for (int i = 0; i < n; ++i) {
-        const RailShapes::RailValue z = rail_.calcVertical(points[i], q), y = rail_.calcLateral(points[i], q);
-        const RailShapes::RailValue zd = rail_.calcVertical(points[i], qdot), yd = rail_.calcLateral(points[i], qdot);
-        m.u[2 * i] = z.w_m;
-        m.u[2 * i + 1] = y.w_m;
-        m.v[2 * i] = zd.w_m + speed_m_s_ * z.slope;
-        m.v[2 * i + 1] = yd.w_m + speed_m_s_ * y.slope;
-        m.convective_a[2 * i] = 2 * speed_m_s_ * zd.slope;
-        m.convective_a[2 * i + 1] = 2 * speed_m_s_ * yd.slope;
+        const RailShapes::WheelMotion w = rail_.calcMotion(points[i], speed_m_s_, q, qdot);
+        m.u.segment<2>(2 * i) << w.z.u, w.y.u;
+        m.v.segment<2>(2 * i) << w.z.v, w.y.v;
+        m.convective_a.segment<2>(2 * i) << w.z.convective_a, w.y.convective_a;
     }
     return m;
 }
@@ -185,7 +179,7 @@ Eigen::VectorXd ModalBridgeForce::applyCarriedMass(const std::vector<RailShapes:
     for (int v = 0; v < held_->getVehicleCount(); ++v) {
         const HeldWheelsets::Rows rows = held_->getRows(v);
         bool on_bridge = false;
-        for (int i = rows.first / 2; i < (rows.first + rows.count) / 2; ++i) {
+        for (int i = rows.getFirstWheel(); i < rows.getEndWheel(); ++i) {
             on_bridge = on_bridge || points[i].inverse_length_1_m != 0;
             rail_x[2 * i] = rail_.calcVertical(points[i], x).w_m;
             rail_x[2 * i + 1] = rail_.calcLateral(points[i], x).w_m;
@@ -193,8 +187,10 @@ Eigen::VectorXd ModalBridgeForce::applyCarriedMass(const std::vector<RailShapes:
         if (!on_bridge) continue;
         Eigen::VectorXd force = Eigen::VectorXd::Zero(rows.count);
         held_->addInertiaForces(v, rail_x.segment(rows.first, rows.count), force);
-        for (int j = 0; j < rows.count / 2; ++j)
-            rail_.addLoad(points[rows.first / 2 + j], force[2 * j + 1], force[2 * j], out);
+        for (int i = rows.getFirstWheel(); i < rows.getEndWheel(); ++i) {
+            const int row = 2 * i - rows.first;  // the wheel's z row in the vehicle's forces
+            rail_.addLoad(points[i], force[row + 1], force[row], out);
+        }
     }
     return out;
 }
@@ -212,9 +208,9 @@ void ModalBridgeForce::calcHeldForces(const SimTK::State& s,
         held_->calcForces(v, s, matter_, m.u.segment(rows.first, rows.count), m.v.segment(rows.first, rows.count),
                           m.convective_a.segment(rows.first, rows.count), body_forces,
                           c.rail_forces_N.segment(rows.first, rows.count));
-        for (int i = rows.first / 2; i < (rows.first + rows.count) / 2; ++i)
-            rail_.addLoad(c.points[i], -c.rail_forces_N[2 * i + 1],
-                          -(c.rail_forces_N[2 * i] + wheels_[i].static_load_N), c.modal_force);
+        for (int i = rows.getFirstWheel(); i < rows.getEndWheel(); ++i)
+            rail_.addWheelLoad(c.points[i], wheels_[i].static_load_N, c.rail_forces_N[2 * i],
+                               c.rail_forces_N[2 * i + 1], c.modal_force);
     }
     forces_.markCacheValueRealized(s, cache_);
 }
@@ -226,8 +222,8 @@ Eigen::VectorXd ModalBridgeForce::calcHeldModalAccelerations(const SimTK::State&
                               omega2_.cwiseProduct(getModalCoordinates(s));
     // The carried mass is symmetric positive semi-definite and small against
     // the bridge's unit modal masses: conjugate gradients from the bridge
-    // alone reach 1e-6 in two or three products (each one pass over the
-    // wheels). Phi_c qddot, the rail's acceleration under the wheels from
+    // alone reach 1e-6 in three products on the default job (each one pass
+    // over the wheels). Phi_c qddot, the rail's acceleration under the wheels from
     // the modes, is kept alongside.
     Eigen::VectorXd rail_a, rail_p;
     Eigen::VectorXd qddot = b, r = b - applyCarriedMass(c.points, b, rail_a), p = r;

@@ -37,6 +37,14 @@ RailShapes::RailValue RailShapes::evaluate(const Eigen::MatrixXd& S, const Point
     return r;
 }
 
+RailShapes::WheelMotion RailShapes::calcMotion(const Point& p, double speed_m_s, const Eigen::VectorXd& q,
+                                                const Eigen::VectorXd& qdot) const {
+    auto motion = [&](const RailValue& of_q, const RailValue& of_qdot) {
+        return Motion{of_q.w_m, of_qdot.w_m + speed_m_s * of_q.slope, 2 * speed_m_s * of_qdot.slope};
+    };
+    return {motion(calcVertical(p, q), calcVertical(p, qdot)), motion(calcLateral(p, q), calcLateral(p, qdot))};
+}
+
 void RailShapes::addLoad(const Point& p, double fy_N, double fz_N, Eigen::VectorXd& modal_force) const {
     const int k = p.segment.node;
     for (const auto& [node, alpha] : {std::pair{k, p.segment.alpha1}, std::pair{k + 1, p.segment.alpha2}}) {

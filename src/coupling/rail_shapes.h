@@ -35,9 +35,28 @@ public:
     RailValue calcVertical(const Point& p, const Eigen::VectorXd& q) const { return evaluate(vertical_[p.line], p, q); }
     RailValue calcLateral(const Point& p, const Eigen::VectorXd& q) const { return evaluate(lateral_[p.line], p, q); }
 
+    // The rail under a wheel moving at `speed_m_s` along it, w(x0 + v t, t):
+    // its displacement w = phi q, its velocity w' = phi q' + v phi_x q, and
+    // the part of its acceleration w'' = phi q'' + 2 v phi_x q' that does not
+    // depend on q'' (the shapes are linear between nodes: phi_xx = 0).
+    struct Motion {
+        double u = 0, v = 0, convective_a = 0;
+    };
+    struct WheelMotion {
+        Motion z, y;
+    };
+    WheelMotion calcMotion(const Point& p, double speed_m_s, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& qdot) const;
+
     // modal_force += Phi^T f for a force (fy, fz) on the rail at the point
     // (y left, z up), spread over the segment's two nodes by eq. (12).
     void addLoad(const Point& p, double fy_N, double fz_N, Eigen::VectorXd& modal_force) const;
+    // What a wheel puts on the rail: its static load and the rail's dynamic
+    // force on the wheel (fz up, fy left), reversed.
+    void addWheelLoad(const Point& p, double static_load_N, double fz_N, double fy_N,
+                      Eigen::VectorXd& modal_force) const {
+        addLoad(p, -fy_N, -(static_load_N + fz_N), modal_force);
+    }
 
 private:
     RailValue evaluate(const Eigen::MatrixXd& S, const Point& p, const Eigen::VectorXd& q) const;

@@ -5,7 +5,6 @@
 #include "solvers/newmark.h"
 #include "solvers/rail_following_vehicle.h"
 
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -50,10 +49,9 @@ private:
     Eigen::VectorXd q_, qdot_, qddot_, predicted_q_, predicted_qdot_;
 };
 
-// The rail's motion under a moving wheel, w(x_w(t), t) with x_w = x0 + v t:
-// w = phi q, w' = phi q' + v phi_x q, w'' = phi q'' + 2 v phi_x q' (the shapes
-// are linear between rail nodes, phi_xx = 0). Within a step it is linear in
-// the new modal acceleration; the parts fixed by the prediction are kept.
+// The rail's motion under a moving wheel (RailShapes::calcMotion). Within a
+// step it is linear in the new modal acceleration; the parts fixed by the
+// prediction are kept.
 class WheelRailMotion {
 public:
     // At a step's start, with the wheel at x: the parts the predicted modal
@@ -61,27 +59,25 @@ public:
     bool predict(const RailShapes& rail, int line, double x_m, double v, const Eigen::VectorXd& qp,
                  const Eigen::VectorXd& qdp) {
         point_ = rail.findPoint(line, x_m);
-        const RailShapes::RailValue z = rail.calcVertical(point_, qp), zd = rail.calcVertical(point_, qdp);
-        const RailShapes::RailValue y = rail.calcLateral(point_, qp), yd = rail.calcLateral(point_, qdp);
-        z_ = {z.w_m, zd.w_m + v * z.slope, 2 * v * zd.slope};
-        y_ = {y.w_m, yd.w_m + v * y.slope, 2 * v * yd.slope};
+        predicted_ = rail.calcMotion(point_, v, qp, qdp);
         return point_.inverse_length_1_m > 0;  // on the bridge
     }
     // Displacement, velocity and acceleration (z, y) for the modal
-    // acceleration a: q = q^ + du a, q' = q^' + dv a.
+    // acceleration a: calcMotion at q = q^ + du a, q' = q^' + dv a, plus phi a.
     void complete(const RailShapes& rail, const Eigen::VectorXd& a, double v, double du, double dv,
                   Eigen::Ref<Eigen::Vector2d> u, Eigen::Ref<Eigen::Vector2d> ud, Eigen::Ref<Eigen::Vector2d> udd) const {
         const RailShapes::RailValue z = rail.calcVertical(point_, a), y = rail.calcLateral(point_, a);
         const double za = z.w_m, zsa = z.slope, ya = y.w_m, ysa = y.slope;
-        u << z_[0] + du * za, y_[0] + du * ya;
-        ud << z_[1] + dv * za + v * du * zsa, y_[1] + dv * ya + v * du * ysa;
-        udd << z_[2] + za + 2 * v * dv * zsa, y_[2] + ya + 2 * v * dv * ysa;
+        const RailShapes::Motion &zp = predicted_.z, &yp = predicted_.y;
+        u << zp.u + du * za, yp.u + du * ya;
+        ud << zp.v + dv * za + v * du * zsa, yp.v + dv * ya + v * du * ysa;
+        udd << zp.convective_a + za + 2 * v * dv * zsa, yp.convective_a + ya + 2 * v * dv * ysa;
     }
     const RailShapes::Point& getPoint() const { return point_; }
 
 private:
     RailShapes::Point point_;
-    std::array<double, 3> z_{}, y_{};  // displacement, velocity, acceleration from the prediction
+    RailShapes::WheelMotion predicted_;
 };
 
 }  // namespace
@@ -160,8 +156,8 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
                 for (int v = 0; v < vehicle_count; ++v)
                     for (int j = 0; j < vehicles[v].getWheelCount(); ++j) {
                         const int w = first_wheel[v] + j;
-                        rail.addLoad(motion[w].getPoint(), -forces[v][2 * j + 1],
-                                     -(layout.wheels[w].static_load_N + forces[v][2 * j]), modal_force);
+                        rail.addWheelLoad(motion[w].getPoint(), layout.wheels[w].static_load_N, forces[v][2 * j],
+                                          forces[v][2 * j + 1], modal_force);
                     }
                 const Eigen::VectorXd next = modes.solve(modal_force);
                 const double size = next.norm(), change = (next - qddot).norm();

@@ -146,7 +146,9 @@ TEST(MonolithicSolver, RefiningTheAccuracyChangesPeaksByLessThanHalfAPercent) {
 // contact springs, and back. The largest drift of the total from its start,
 // relative to the energy that moves (the static load's work over its static
 // deflection, P w / 2).
-double calcEnergyDrift(const ContactSettings& contact) {
+double calcEnergyDrift(const std::string& law) {
+    ContactSettings contact;
+    contact.law = law;
     const ModalBridge beam = makeBeam(0);
     TrainPlacement p;
     p.speed_m_s = 0;
@@ -172,18 +174,14 @@ double calcEnergyDrift(const ContactSettings& contact) {
 
 TEST(MonolithicSolver, UndampedVehicleStandingOnTheBridgeConservesEnergy) {
     // On its Hertz contact. The wheel never lifts: the rail's downward acceleration stays below g.
-    ContactSettings hertz;
-    hertz.law = "hertz";
-    const double drift = calcEnergyDrift(hertz);
+    const double drift = calcEnergyDrift("hertz");
     RecordProperty("relative_drift", std::to_string(drift));
     EXPECT_LT(drift, 1e-6);
 }
 
 TEST(MonolithicSolver, UndampedVehicleHeldByTheRailConservesEnergy) {
     // The same with the wheelset held: its kinetic energy rides with the bridge's.
-    ContactSettings rigid;
-    rigid.law = "rigid";
-    const double drift = calcEnergyDrift(rigid);
+    const double drift = calcEnergyDrift("rigid");
     RecordProperty("relative_drift", std::to_string(drift));
     EXPECT_LT(drift, 1e-6);
 }
