@@ -66,7 +66,7 @@ Results calcMovingLoadResponse(const ModalBridge& bridge, const std::vector<Movi
     auto calcModalForce = [&](double t, Eigen::VectorXd& p) {
         p.setZero();
         for (const MovingLoad& l : loads)
-            rail.addLoad(rail.findPoint(l.rail_line, x0 + speed * t + l.x_ref_m), 0, -l.load_N, p);
+            rail.addWheelLoad(rail.findPoint(l.rail_line, x0 + speed * t + l.x_ref_m), l.load_N, 0, 0, p);
     };
     Results r = allocateResults("moving-load", speed, samples, n, 0, 0);
     Eigen::ArrayXd q = Eigen::ArrayXd::Zero(n), qdot = q;
