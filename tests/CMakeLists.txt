@@ -64,7 +64,7 @@ trainbridge_test(coupling_tests coupling/wheel_rail_contact_test.cpp
   coupling/monolithic_solver_test.cpp coupling/staggered_solver_test.cpp
   coupling/moving_load_solver_test.cpp coupling/critical_speed_test.cpp
   coupling/rail_following_vehicle_test.cpp
-  coupling/sesia_run_test.cpp
+  coupling/sesia_run_test.cpp coupling/study_span_run_test.cpp
   coupling/lateral_contact_test.cpp coupling/eccentric_track_test.cpp
   coupling/scenario_values_test.cpp
   coupling/rough_track_test.cpp
@@ -76,7 +76,8 @@ trainbridge_test(coupling_tests coupling/wheel_rail_contact_test.cpp
     RoughTrack.CrossLevelRollsTheCarBodyAsTheFrequencyDomainPredicts
     RoughTrack.MonolithicAndStaggeredAgreeOnTheSameProfile
     RoughTrack.AContactSpringFollowsTheProfileAsPerfectContactDoes
-  SYSTEM SesiaDefaultJob.* CriticalSpeed.TheStudysFigureForTheSesiaViaduct)
+  SYSTEM SesiaViaductJob.* StudySpanJob.* CriticalSpeed.TheStudysFigureForTheSesiaViaduct
+    CriticalSpeed.TheStudysFigureOnItsSpanModel)
 # It replaces malloc to count allocations, which the sanitizers' own malloc forbids.
 if(NOT TRAINBRIDGE_SANITIZE)
   trainbridge_test(allocation_tests coupling/realization_allocation_test.cpp)

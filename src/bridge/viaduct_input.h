@@ -16,6 +16,7 @@ struct Material {
 struct ViaductInput {
     std::string name;
     int spans = 0, elements_per_span = 0;
+    int first_span_number = 1;  // the viaduct's number of the first span modelled: names its sensors
     double span_length_m = 0, pier_gap_m = 0, max_shell_width_m = 0;
     bool paired_bearings = false;
     bool shell = false;  // girder_model: shells, or one beam

@@ -59,7 +59,7 @@ ModalBridge makeViaductModalBridge(const ViaductModel& v, const FeSystem& sys,
                             return shapesOf(st.girder[g], direction == 'Z' ? 2 : 1);
                         });
                     char name[16];
-                    std::snprintf(name, sizeof name, "%d%c%02d%c", span + 1, "ABC"[g], section,
+                    std::snprintf(name, sizeof name, "%d%c%02d%c", v.first_span_number + span, "ABC"[g], section,
                                   direction);
                     b.outputs.push_back({name, "displacement", "m", row});
                 }
@@ -74,7 +74,7 @@ ModalBridge makeViaductModalBridge(const ViaductModel& v, const FeSystem& sys,
             });
         };
         const double x = v.span_length_m / 4, gauge = v.strain_gauge_m;
-        b.outputs.push_back({std::to_string(span + 1) + "S16", "strain", "1",
+        b.outputs.push_back({std::to_string(v.first_span_number + span) + "S16", "strain", "1",
                              (ux(x + gauge / 2) - ux(x - gauge / 2)) / gauge});
     }
     // One stud over web B at the first station of each span (over the
@@ -83,7 +83,7 @@ ModalBridge makeViaductModalBridge(const ViaductModel& v, const FeSystem& sys,
     for (int span = 0; span < v.spans; ++span)
         for (const auto& [where, j] : {std::pair{"bearing", 0}, std::pair{"quarter", static_cast<int>(std::lround((per_span - 1) / 4.0))}}) {
             const ViaductStation& st = v.stations[span * per_span + j];
-            b.outputs.push_back({"stud_" + std::to_string(span + 1) + "_" + where, "force", "N",
+            b.outputs.push_back({"stud_" + std::to_string(v.first_span_number + span) + "_" + where, "force", "N",
                                  v.stud_stiffness_N_m *
                                      (shapesOf(st.stud_slab[1], 0) - shapesOf(st.stud_steel[1], 0))});
         }

@@ -82,10 +82,13 @@ ViaductModeShape classifyViaductMode(const ViaductModel& v, const FeSystem& sys,
         largest = std::max(largest, std::abs(a));
     }
     std::ostringstream d;
-    d << r.kind << " " << r.order << ", spans 1-" << v.spans << ":";
-    for (double& a : r.span_amplitude) {
-        a /= largest;
-        d << " " << (std::abs(a) < 0.05 ? "0" : a > 0 ? "+" : "-");
+    d << r.kind << " " << r.order;
+    for (double& a : r.span_amplitude) a /= largest;
+    if (v.spans == 1) {
+        d << ", span " << v.first_span_number;  // one span has no phase pattern
+    } else {
+        d << ", spans " << v.first_span_number << "-" << v.first_span_number + v.spans - 1 << ":";
+        for (double a : r.span_amplitude) d << " " << (std::abs(a) < 0.05 ? "0" : a > 0 ? "+" : "-");
     }
     r.description = d.str();
     return r;

@@ -135,6 +135,7 @@ ViaductBuilder::ViaductBuilder(ViaductInput input, const std::string& source) : 
     m_.source = source;
     v_.name = in.name;
     v_.spans = in.spans;
+    v_.first_span_number = in.first_span_number;
     v_.span_length_m = in.span_length_m;
     v_.pier_gap_m = in.pier_gap_m;
     v_.stud_stiffness_N_m = in.stud_N_m;

@@ -35,6 +35,7 @@ struct ViaductModel {
     std::string name;
     FeModel fe;
     int spans = 0;
+    int first_span_number = 1;  // sensors, gauges and studs are named after the viaduct's span numbers
     double span_length_m = 0, pier_gap_m = 0;
     // The deck section's centre of mass above the bottom flange's mid-plane,
     // and its radius of gyration about the x axis through it.

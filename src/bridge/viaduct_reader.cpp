@@ -28,7 +28,7 @@ private:
 ViaductInput ViaductReader::read() const {
     const toml::table root = parse();
     const std::string top = "the viaduct";
-    checkKeys(root, {"type", "name", "spans", "span_length_m", "pier_gap_m", "elements_per_span",
+    checkKeys(root, {"type", "name", "spans", "first_span_number", "span_length_m", "pier_gap_m", "elements_per_span",
                      "girder_model", "max_shell_width_m", "fixed_bearings", "steel", "cross_frames", "slab",
                      "studs", "ballast", "lateral_panels", "track"},
               top);
@@ -38,8 +38,15 @@ ViaductInput ViaductReader::read() const {
     in.name = require<std::string>(root, "name", top);
     in.spans = require<int64_t>(root, "spans", top);
     if (in.spans < 1) fail(root.get("spans"), "spans must be at least 1");
+    // A part of a longer viaduct keeps the viaduct's span numbers (span 2 alone: 2B08Z).
+    in.first_span_number = get<int64_t>(root, "first_span_number", 1, top);
+    if (in.first_span_number < 1 || in.first_span_number > 99)
+        fail(root.get("first_span_number"), "first_span_number must lie in 1-99");
     in.span_length_m = requirePositive(root, "span_length_m", top);
-    in.pier_gap_m = requirePositive(root, "pier_gap_m", top);
+    if (in.spans > 1)
+        in.pier_gap_m = requirePositive(root, "pier_gap_m", top);
+    else if (root.get("pier_gap_m"))
+        fail(root.get("pier_gap_m"), "pier_gap_m applies to more than one span");
     in.elements_per_span = require<int64_t>(root, "elements_per_span", top);
     if (in.elements_per_span < 4)
         fail(root.get("elements_per_span"), "elements_per_span must be at least 4");

@@ -2,7 +2,8 @@
 // second vertical bending, first and second torsion) has seven close
 // members, one per pattern of the spans' phases; the table quotes two of
 // them, the most in-phase over spans 1-3 (the study's "symmetrical") and the
-// most alternating ("anti-symmetrical"), by calcSpans123Phase.
+// most alternating ("anti-symmetrical"), by calcSpans123Phase. A single span
+// (the study's own model, Table 4) has no phases: both are its lowest member.
 #pragma once
 
 #include "bridge/viaduct_mode_shapes.h"

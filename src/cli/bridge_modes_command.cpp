@@ -61,6 +61,14 @@ nlohmann::json makeTable1Json(const std::vector<Table1Family>& families, const E
     return t;
 }
 
+// Table 4 (the study's span model): one member per family, the lowest.
+nlohmann::json makeTable4Json(const std::vector<Table1Family>& families, const Eigen::VectorXd& f) {
+    nlohmann::json t;
+    for (const Table1Family& family : families)
+        t[family.key + "_hz"] = family.symmetric_mode < 0 ? nlohmann::json() : nlohmann::json(f[family.symmetric_mode]);
+    return t;
+}
+
 // -o: the modal file (JSON), or the plain-text modal table for a .csv name.
 void writeBridge(const ModalBridge& b, const std::string& path) {
     if (findNamed(kBridgeFileExtensions, std::filesystem::path(path).extension().string()) ==
@@ -146,7 +154,9 @@ void runBridgeModes(const Options& o) {
         j["modes"].push_back(
             {{"frequency_hz", f[i]}, {"damping_ratio", kDefaultDampingRatio},
              {"description", shapes[i].description}});
-    if (v.spans > 0) j["paper_table1"] = makeTable1Json(findTable1Families(shapes), f);
+    // Table 1's two patterns need neighbouring spans; one span alone is Table 4's model.
+    if (v.spans > 1) j["paper_table1"] = makeTable1Json(findTable1Families(shapes), f);
+    if (v.spans == 1) j["paper_table4"] = makeTable4Json(findTable1Families(shapes), f);
     if (!o.output.empty()) {
         std::vector<std::string> descriptions;
         for (const ViaductModeShape& s : shapes) descriptions.push_back(s.description);
@@ -166,7 +176,16 @@ void runBridgeModes(const Options& o) {
     std::printf("\n");
     for (int i = 0; i < f.size(); ++i)
         std::printf("%4d %9.4f  %s\n", i + 1, f[i], shapes[i].description.c_str());
-    if (v.spans == 0) return;
+    if (v.spans == 1) {
+        std::printf("\nTable 4 (the study's calculated column: 4.15, 9.01, 10.27, 14.56 Hz):\n");
+        for (const Table1Family& family : findTable1Families(shapes))
+            if (family.symmetric_mode < 0)
+                std::printf("  %-26s none in the computed range\n", family.key.c_str());
+            else
+                std::printf("  %-26s %.3f Hz (mode %d)\n", family.key.c_str(), f[family.symmetric_mode],
+                            family.symmetric_mode + 1);
+    }
+    if (v.spans < 2) return;
     std::printf("\nTable 1 families (symmetrical = spans 1-3 mirror images of each other about the piers):\n");
     for (const auto& [key, val] : j["paper_table1"].items())
         if (val.is_null())

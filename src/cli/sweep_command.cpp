@@ -62,6 +62,12 @@ void sweep(const Options& o) {
     std::cerr << "  largest " << j["resonance"]["point"].get<std::string>() << " displacement at "
               << j["resonance"]["speed_kmh"].get<double>() << " km/h; results in " << o.output_dir
               << "/sweep.json\n";
+    // The study's eq. (14) beside the sweep's own resonance.
+    std::fprintf(stderr, "  critical speeds v = l0 f / i (eq. 14, l0 = %.4g m) in the range:\n", l0);
+    for (const nlohmann::json& c : j["critical_speeds"])
+        std::fprintf(stderr, "    %6.1f km/h: mode %d (%s) at %.3f Hz, i = %d\n", c["speed_kmh"].get<double>(),
+                     c["mode"].get<int>(), c["description"].get<std::string>().c_str(),
+                     c["frequency_hz"].get<double>(), c["i"].get<int>());
 }
 
 }  // namespace

@@ -131,6 +131,8 @@ public:
                                           placement_.front_x0_m + placement_.speed_m_s * t + layout_.wheels[w].x_ref_m,
                                           placement_.speed_m_s, qp, qdp);
         qddot_ = modes_.getQddot();  // first guess: the last step's
+        relaxation_ = 1;
+        first_pass_ = true;
         StepOutcome o;
         while (!o.converged && o.iterations < settings_.max_iterations) {
             ++o.iterations;
@@ -193,8 +195,26 @@ private:
             }
         const Eigen::VectorXd next = modes_.solve(modal_force_);
         const double size = next.norm(), change = (next - qddot_).norm();
-        qddot_ = next;
+        relax(next);
         return change <= settings_.tolerance * size && vehicle_change <= settings_.tolerance;
+    }
+
+    // Aitken's dynamic relaxation of the bridge's iterate (Irons and Tuck;
+    // Kuttler and Wall for partitioned solvers): the plain alternation
+    // diverges when the wheelsets held on the rails outweigh the modal mass
+    // of the modes they ride on (a span alone, rail modes of a few tonnes),
+    // as a partitioned solver's added-mass instability. The fixed point,
+    // and so the converged step, is the same; the first pass is unrelaxed.
+    void relax(const Eigen::VectorXd& next) {
+        residual_.swap(previous_residual_);
+        residual_ = next - qddot_;
+        if (!first_pass_) {  // the factor from r_k - r_(k-1), expanded in dot products (no temporary)
+            const double rr = residual_.squaredNorm(), rp = residual_.dot(previous_residual_);
+            const double pp = previous_residual_.squaredNorm(), c2 = rr - 2 * rp + pp;
+            if (c2 > 0) relaxation_ *= -(rp - pp) / c2;
+        }
+        first_pass_ = false;
+        qddot_ += relaxation_ * residual_;
     }
 
     const TrainLayout& layout_;
@@ -210,6 +230,9 @@ private:
     std::vector<WheelRailMotion> motion_;
     std::vector<Eigen::VectorXd> rail_u_, rail_v_, rail_a_, forces_;  // per vehicle, two rows per wheel
     Eigen::VectorXd modal_force_, qddot_;
+    Eigen::VectorXd residual_, previous_residual_;  // of the last two passes: Aitken's factor
+    double relaxation_ = 1;
+    bool first_pass_ = true;
 };
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include <iterator>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 namespace tb {
 namespace {
@@ -201,6 +202,35 @@ namespace tb {
 namespace {
 
 // A description with one line changed gives an error naming the file and that line.
+TEST(ViaductModel, TheStudysSpanModelHasTable4sBendingAndFirstTorsion) {
+    // bridge/sesia/span2.toml, span 2 alone with its rails and ballast held
+    // at both ends (Fig. 11), against Table 4's calculated column (the
+    // acceptance: 2%) and the span's "about 1380 t" (3%). The beam girder
+    // has no distortion: its second torsion (17.8 Hz) is not Table 4's
+    // 14.56 Hz (docs/bridge.md), and this test does not claim it.
+    const std::string file = test::getSourcePath("bridge/sesia/span2.toml");
+    const ViaductModel v = readViaductModel(file);
+    ASSERT_EQ(v.spans, 1);
+    EXPECT_NEAR(v.span_mass_kg[0] / 1380e3, 1, 0.03);
+    const FeSystem sys = assembleFeSystem(v.fe);
+    ModeRequest r;
+    r.count = 8;
+    const ModalSolution sol = solveModes(sys.K, sys.M, r, file);
+    EXPECT_LT(calcMaxRelativeResidual(sys.K, sys.M, sol.omega2, sol.shapes), 1e-8);
+    EXPECT_LT(calcMaxOrthonormalityError(sys.M, sol.shapes), 1e-9);
+    std::map<std::pair<std::string, int>, double> lowest;  // per (kind, order)
+    for (int i = 0; i < sol.omega2.size(); ++i) {
+        const ViaductModeShape s = classifyViaductMode(v, sys, sol.shapes.col(i));
+        lowest.emplace(std::pair{s.kind, s.order}, std::sqrt(sol.omega2[i]) / kTwoPi);
+        EXPECT_EQ(s.description.find(", span 2"), s.description.size() - 8) << s.description;
+    }
+    for (const auto& [kind, order, hz] : {std::tuple{"vertical bending", 1, 4.15}, std::tuple{"torsion", 1, 9.01},
+                                          std::tuple{"vertical bending", 2, 10.27}}) {
+        ASSERT_TRUE(lowest.count({kind, order})) << kind << " " << order;
+        EXPECT_NEAR(lowest.at({kind, order}) / hz, 1, 0.02) << kind << " " << order;
+    }
+}
+
 TEST(ViaductModel, BadDescriptionsNameTheLine) {
     std::ifstream in(kSesia);
     const std::string text{std::istreambuf_iterator<char>(in), {}};
@@ -223,6 +253,9 @@ TEST(ViaductModel, BadDescriptionsNameTheLine) {
     expectError("torsion_factor = 0.27", "torsion_factor = 1.5", "torsion_factor must lie in (0, 1]");
     expectError("web_thickness_m = 0.0101", "web_thickness_m = -0.0101", "web_thickness_m");
     expectError("width_m = 13.6", "width_m = 5.0", "must reach over the outer webs");
+    expectError("spans = 7", "first_span_number = 0\nspans = 7", "first_span_number must lie in 1-99");
+    expectError("spans = 7\nspan_length_m = 46.0\npier_gap_m = 0.57", "pier_gap_m = 0.57\nspans = 1\nspan_length_m = 46.0",
+                "pier_gap_m applies to more than one span");
 }
 
 }  // namespace

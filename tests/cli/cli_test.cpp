@@ -121,6 +121,21 @@ TEST(Cli, BridgeModesJsonHasTable1) {
     EXPECT_TRUE(j["paper_table1"]["second_torsion"].is_null());  // not within 30 modes
 }
 
+TEST(Cli, BridgeModesJsonOfTheStudysSpanModelHasTable4) {
+    // One span has no Table 1 patterns: Table 4's four families instead,
+    // under the keys other tools read.
+    const Result r = run("bridge-modes --modes 8 --json " + getSourcePath("bridge/sesia/span2.toml"));
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j.contains("paper_table1"));
+    const nlohmann::json& t = j["paper_table4"];
+    for (const auto& [key, hz] : {std::pair{"first_vertical_bending_hz", 4.15}, std::pair{"first_torsion_hz", 9.01},
+                                  std::pair{"second_vertical_bending_hz", 10.27}})
+        EXPECT_NEAR(t[key].get<double>() / hz, 1, 0.02) << key;
+    EXPECT_TRUE(t.contains("second_torsion_hz"));
+    EXPECT_EQ(j["modes"][0]["description"], "vertical bending 1, span 2");
+}
+
 TEST(Cli, BridgeModesExportsMatrixMarket) {
     const std::string dir = getTestDir() + "/tb_matrices";
     const Result r = run("bridge-modes --modes 2 --export-matrices " + dir + " " +

@@ -37,7 +37,7 @@ TEST(CriticalSpeed, EveryModeAndOrderInTheRange) {
 TEST(CriticalSpeed, TheStudysFigureForTheSesiaViaduct) {
     // l0 = 26.1 m with the in-phase first bending mode (Table 1: 4.14 Hz;
     // the study takes 4.15 Hz and finds 389 km/h).
-    const Scenario s = readDefaultScenario();
+    const Scenario s = readScenario(test::getSourcePath("bridge/sesia/viaduct-etr500y-288kmh.toml"));
     const ModalBridge b = loadModalBridge(s.bridge_file, s.modes, test::getModalCacheDir());
     double in_phase = 0;
     for (int j = 0; j < b.getModeCount(); ++j)
@@ -50,6 +50,23 @@ TEST(CriticalSpeed, TheStudysFigureForTheSesiaViaduct) {
         if (c.i == 1 && c.frequency_hz == in_phase) {
             found = true;
             RecordProperty("in_phase_critical_speed_kmh", std::to_string(msToKmh(c.speed_m_s)));
+            EXPECT_NEAR(msToKmh(c.speed_m_s) / 389, 1, 0.005);
+        }
+    EXPECT_TRUE(found);
+}
+
+TEST(CriticalSpeed, TheStudysFigureOnItsSpanModel) {
+    // The default job's bridge is the study's own span model: its first
+    // vertical bending is Table 4's 4.15 Hz, and eq. (14) with l0 = 26.1 m
+    // gives the study's 389 km/h (26.1 x 4.15 x 3.6 = 389.9).
+    const Scenario s = readDefaultScenario();
+    const ModalBridge b = loadModalBridge(s.bridge_file, s.modes, test::getModalCacheDir());
+    ASSERT_NE(b.descriptions[0].find("vertical bending 1"), std::string::npos) << b.descriptions[0];
+    bool found = false;
+    for (const CriticalSpeed& c : findCriticalSpeeds(26.1, b, kmhToMs(250), kmhToMs(400)))
+        if (c.i == 1 && c.mode == 0) {
+            found = true;
+            RecordProperty("critical_speed_kmh", std::to_string(msToKmh(c.speed_m_s)));
             EXPECT_NEAR(msToKmh(c.speed_m_s) / 389, 1, 0.005);
         }
     EXPECT_TRUE(found);

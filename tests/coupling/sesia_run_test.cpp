@@ -1,5 +1,5 @@
-// The default job end to end (ETR500Y at 288 km/h over the Sesia viaduct,
-// 300 modes) against a reference computed here from the same modal bridge
+// The seven-span viaduct end to end (ETR500Y at 288 km/h over the Sesia
+// viaduct as measured, 300 modes: bridge/sesia/viaduct-etr500y-288kmh.toml) against a reference computed here from the same modal bridge
 // without any dynamics (the quasi-static deflection under the axle loads),
 // and the three solvers against each other on it (the study's Sections 4.3
 // and 5: interaction effects are small on this stiff bridge).
@@ -26,10 +26,10 @@
 namespace tb {
 namespace {
 
-class SesiaDefaultJob : public ::testing::Test {
+class SesiaViaductJob : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        scenario_ = new Scenario(readDefaultScenario());
+        scenario_ = new Scenario(readScenario(test::getSourcePath("bridge/sesia/viaduct-etr500y-288kmh.toml")));
         bridge_ = new ModalBridge(loadModalBridge(scenario_->bridge_file, scenario_->modes,
                                                   test::getModalCacheDir()));
         train_ = new Train(readTrain(scenario_->train_file));
@@ -56,13 +56,13 @@ protected:
     static Train* train_;
     static Results *monolithic_, *hertz_, *staggered_, *moving_load_;  // hertz_: monolithic on contact springs
 };
-Scenario* SesiaDefaultJob::scenario_ = nullptr;
-ModalBridge* SesiaDefaultJob::bridge_ = nullptr;
-Train* SesiaDefaultJob::train_ = nullptr;
-Results* SesiaDefaultJob::monolithic_ = nullptr;
-Results* SesiaDefaultJob::hertz_ = nullptr;
-Results* SesiaDefaultJob::staggered_ = nullptr;
-Results* SesiaDefaultJob::moving_load_ = nullptr;
+Scenario* SesiaViaductJob::scenario_ = nullptr;
+ModalBridge* SesiaViaductJob::bridge_ = nullptr;
+Train* SesiaViaductJob::train_ = nullptr;
+Results* SesiaViaductJob::monolithic_ = nullptr;
+Results* SesiaViaductJob::hertz_ = nullptr;
+Results* SesiaViaductJob::staggered_ = nullptr;
+Results* SesiaViaductJob::moving_load_ = nullptr;
 
 // Peak values of every bridge output named in the scenario, and of the car bodies.
 struct Peaks {
@@ -101,7 +101,7 @@ void expectClose(const Peaks& a, const Peaks& b, double tolerance, const std::st
     EXPECT_GT(compared, 0) << what << ": nothing named " << only;
 }
 
-TEST_F(SesiaDefaultJob, PeakDeflectionIsTheQuasiStaticOneAmplifiedALittle) {
+TEST_F(SesiaViaductJob, PeakDeflectionIsTheQuasiStaticOneAmplifiedALittle) {
     const Scenario& s = *scenario_;
     const ModalBridge& b = *bridge_;
     const Train& train = *train_;
@@ -148,7 +148,7 @@ TEST_F(SesiaDefaultJob, PeakDeflectionIsTheQuasiStaticOneAmplifiedALittle) {
     EXPECT_EQ(r.lost_contact_samples, 0);
 }
 
-TEST_F(SesiaDefaultJob, StaggeredAgreesWithMonolithic) {
+TEST_F(SesiaViaductJob, StaggeredAgreesWithMonolithic) {
     // The acceptance: 1% on the displacement at 2B08Z, 3% on the filtered
     // accelerations at 2C06Z and 2C12Z and on the car bodies.
     const Peaks a = calcPeaks(*monolithic_, *bridge_, *scenario_), b = calcPeaks(*staggered_, *bridge_, *scenario_);
@@ -168,7 +168,7 @@ double calcMinWheelLoadRatio(const Results& r) {
     return lowest;
 }
 
-TEST_F(SesiaDefaultJob, PerfectContactTwoWaysAgree) {
+TEST_F(SesiaViaductJob, PerfectContactTwoWaysAgree) {
     // The default monolithic run (the rail holding the wheelsets) and the
     // staggered scheme make the same assumption by different means (one
     // state vector with the wheelsets' inertia as a moving mass on the modes;
@@ -185,7 +185,7 @@ TEST_F(SesiaDefaultJob, PerfectContactTwoWaysAgree) {
     EXPECT_NEAR((1 - rigid) / (1 - staggered), 1, 0.05);
 }
 
-TEST_F(SesiaDefaultJob, HertzContactReproducesPerfectContactOnBridgeAndCarBodies) {
+TEST_F(SesiaViaductJob, HertzContactReproducesPerfectContactOnBridgeAndCarBodies) {
     // The 1% on the default contact's perfect-contact limit, on every
     // bridge peak and the car bodies (the wheel loads differ: the wheelset
     // hops on its Hertz spring, driven by the slope kinks of eq. (12) at the
@@ -196,7 +196,7 @@ TEST_F(SesiaDefaultJob, HertzContactReproducesPerfectContactOnBridgeAndCarBodies
     EXPECT_EQ(hertz_->lost_contact_samples, 0);
 }
 
-TEST_F(SesiaDefaultJob, MovingLoadAgreesWithBothOnTheBridge) {
+TEST_F(SesiaViaductJob, MovingLoadAgreesWithBothOnTheBridge) {
     const Peaks m = calcPeaks(*monolithic_, *bridge_, *scenario_), s = calcPeaks(*staggered_, *bridge_, *scenario_);
     const Peaks l = calcPeaks(*moving_load_, *bridge_, *scenario_);
     EXPECT_EQ(l.values.count("car body vertical"), 0u);  // no vehicles, no car bodies
@@ -204,7 +204,7 @@ TEST_F(SesiaDefaultJob, MovingLoadAgreesWithBothOnTheBridge) {
     expectClose(s, l, 0.05, "moving load vs staggered");
 }
 
-TEST_F(SesiaDefaultJob, InteractionShowsInTheFirstBendingBandAsInFig23) {
+TEST_F(SesiaViaductJob, InteractionShowsInTheFirstBendingBandAsInFig23) {
     // The study's Fig. 23: the interaction model and the moving load differ
     // at 2C12Z by little, at about 4 Hz. Here the first bending family spans
     // 3.43-4.14 Hz; the two interaction solvers differ by much less.
@@ -223,7 +223,7 @@ TEST_F(SesiaDefaultJob, InteractionShowsInTheFirstBendingBandAsInFig23) {
               0.3 * sd["moving-load_vs_monolithic"]["rms_ratio"].get<double>());
 }
 
-TEST_F(SesiaDefaultJob, StaggeredHalfStepAndTightToleranceChangePeaksLittle) {
+TEST_F(SesiaViaductJob, StaggeredHalfStepAndTightToleranceChangePeaksLittle) {
     RunSettings half = scenario_->run, tight = scenario_->run;
     half.staggered.step_s = 5e-4;
     tight.staggered.tolerance = 1e-6;
@@ -244,7 +244,7 @@ double calcWorstChange(const Peaks& a, const Peaks& b) {
     return worst;
 }
 
-TEST_F(SesiaDefaultJob, MovingLoadStepErrorIsSmallAndFallsAsTheSquareOfTheStep) {
+TEST_F(SesiaViaductJob, MovingLoadStepErrorIsSmallAndFallsAsTheSquareOfTheStep) {
     // The loads are linear in time between rail nodes (1 m apart, 12.5 ms at
     // 80 m/s); the kink at a node that falls inside a step is the only error.
     // Against loads sampled every 0.25 ms: the default 2 ms within 1%, 1 ms

@@ -1,0 +1,97 @@
+// The default job end to end: the study's case (ETR500Y at 288 km/h over its
+// own model of span 2, bridge/sesia/span2.toml, 300 modes) against the
+// study's Fig. 15 (1.9 mm at 2B08Z), and the three solvers against each
+// other on it. One span alone is lighter than the viaduct's modes (1380 t
+// against the seven spans' 9700 t), so the train's interaction shows more
+// than on the viaduct (sesia_run_test.cpp).
+#include "bridge/bridge_loader.h"
+#include "output/compare_outputs.h"
+#include "output/run_outputs.h"
+#include "scenario/scenario.h"
+#include "solvers/monolithic_solver.h"
+#include "solvers/moving_load_solver.h"
+#include "solvers/staggered_solver.h"
+#include "test_paths.h"
+#include "vehicle/consist.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+namespace tb {
+namespace {
+
+class StudySpanJob : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        scenario_ = std::make_unique<Scenario>(readDefaultScenario());
+        bridge_ = std::make_unique<ModalBridge>(
+            loadModalBridge(scenario_->bridge_file, scenario_->modes, test::getModalCacheDir()));
+        const Train train = readTrain(scenario_->train_file);
+        monolithic_ = std::make_unique<Results>(runMonolithic(train, *bridge_, scenario_->run));
+        staggered_ = std::make_unique<Results>(runStaggered(train, *bridge_, scenario_->run));
+        moving_load_ = std::make_unique<Results>(runMovingLoad(train, *bridge_, scenario_->run));
+    }
+    static void TearDownTestSuite() {
+        moving_load_.reset();
+        staggered_.reset();
+        monolithic_.reset();
+        bridge_.reset();
+        scenario_.reset();
+    }
+    // The peak of |x| of one output's history.
+    static double calcPeak(const Results& r, const std::string& point, bool filtered) {
+        const BridgeHistories h = calcBridgeHistories(r, *bridge_, scenario_->output);
+        for (const BridgeHistories::Point& p : h.points)
+            if (p.name == point) return (filtered ? p.filtered : p.displacement).cwiseAbs().maxCoeff();
+        ADD_FAILURE() << "no output " << point;
+        return NAN;
+    }
+    static std::unique_ptr<Scenario> scenario_;
+    static std::unique_ptr<ModalBridge> bridge_;
+    static std::unique_ptr<Results> monolithic_, staggered_, moving_load_;
+};
+std::unique_ptr<Scenario> StudySpanJob::scenario_;
+std::unique_ptr<ModalBridge> StudySpanJob::bridge_;
+std::unique_ptr<Results> StudySpanJob::monolithic_, StudySpanJob::staggered_, StudySpanJob::moving_load_;
+
+TEST_F(StudySpanJob, MidspanDisplacementIsFig15s) {
+    // Fig. 15: "the maximum displacement reaches 1.9 mm" (the acceptance: 5%).
+    const double peak = calcPeak(*monolithic_, "2B08Z", false);
+    RecordProperty("monolithic_2B08Z_mm", std::to_string(1e3 * peak));
+    EXPECT_NEAR(peak / 1.9e-3, 1, 0.05);
+    EXPECT_EQ(monolithic_->lost_contact_samples, 0);
+}
+
+TEST_F(StudySpanJob, StaggeredAgreesWithMonolithic) {
+    // The same acceptance as on the viaduct: 1% on the displacement, 3% on
+    // the filtered accelerations and the car bodies; every step converged
+    // (the iteration is relaxed: the wheelsets outweigh this span's rail modes).
+    for (const char* p : {"2B08Z", "2C06Z", "2C12Z"}) {
+        EXPECT_NEAR(calcPeak(*staggered_, p, false) / calcPeak(*monolithic_, p, false), 1, 0.01) << p;
+        EXPECT_NEAR(calcPeak(*staggered_, p, true) / calcPeak(*monolithic_, p, true), 1, 0.03) << p;
+    }
+    EXPECT_NEAR(staggered_->carbody_vertical_mps2.cwiseAbs().maxCoeff() /
+                    monolithic_->carbody_vertical_mps2.cwiseAbs().maxCoeff(), 1, 0.03);
+    EXPECT_EQ(staggered_->unconverged_steps, 0);
+}
+
+TEST_F(StudySpanJob, MovingLoadMissesOnlyTheInteraction) {
+    // The constant loads give the same deflection (a quasi-static quantity,
+    // 1%); the accelerations differ by what the vehicles do to the bridge,
+    // at the first bending frequency (the study's Fig. 23).
+    for (const char* p : {"2B08Z", "2C06Z", "2C12Z"})
+        EXPECT_NEAR(calcPeak(*moving_load_, p, false) / calcPeak(*monolithic_, p, false), 1, 0.01) << p;
+    const nlohmann::json j = compareRuns({*monolithic_, *staggered_, *moving_load_}, *bridge_,
+                                         scenario_->output, scenario_->file);
+    const nlohmann::json& sd = j["spectral_difference"];
+    const double f = sd["moving-load_vs_monolithic"]["peak_frequency_hz"].get<double>();
+    RecordProperty("moving-load_vs_monolithic peak_frequency_hz", std::to_string(f));
+    EXPECT_NEAR(f, 4.15, 0.5);
+    EXPECT_LT(sd["staggered_vs_monolithic"]["rms_ratio"].get<double>(),
+              0.3 * sd["moving-load_vs_monolithic"]["rms_ratio"].get<double>());
+}
+
+}  // namespace
+}  // namespace tb
