@@ -20,6 +20,7 @@ add_library(trainbridge_core STATIC
   bridge/modal_solver.cpp
   bridge/mode_checks.cpp
   bridge/fe_model_reader.cpp
+  bridge/material_reader.cpp
   bridge/viaduct_reader.cpp
   bridge/viaduct_model.cpp
   bridge/viaduct_masses.cpp

@@ -2,15 +2,12 @@
 // SI units, before any node of its model exists (viaduct_model.h builds them).
 #pragma once
 
+#include "bridge/material.h"
+
 #include <string>
 #include <vector>
 
 namespace tb {
-
-struct Material {
-    double E_Pa, poisson, density_kg_m3;
-    double getG() const { return E_Pa / (2 * (1 + poisson)); }
-};
 
 // Everything the description gives, in SI units, before any node exists.
 struct ViaductInput {

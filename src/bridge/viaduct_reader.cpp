@@ -1,6 +1,6 @@
 #include "bridge/viaduct_input.h"
 
-#include "io/toml_reader.h"
+#include "bridge/material_reader.h"
 
 namespace tb {
 namespace {
@@ -15,13 +15,6 @@ private:
         const toml::table* t = root[key].as_table();
         if (!t) fail(&root, std::string("expected a [") + key + "] table");
         return *t;
-    }
-    Material readMaterial(const toml::table& t, const std::string& where, const char* E = "E_Pa",
-                          const char* nu = "poisson", const char* rho = "density_kg_m3") const {
-        const double poisson = require<double>(t, nu, where);
-        if (!(poisson > -1 && poisson < 0.5))
-            fail(t.get(nu), where + "." + nu + " must lie in (-1, 0.5)");
-        return {requirePositive(t, E, where), poisson, requirePositive(t, rho, where)};
     }
 };
 
@@ -76,7 +69,7 @@ ViaductInput ViaductReader::read() const {
                    "top_flange_width_m", "top_flange_thickness_m", "stiffener_width_m",
                    "stiffener_thickness_m", "added_mass_kg_m", "torsion_factor"},
               "[steel]");
-    in.steel = readMaterial(st, "[steel]");
+    in.steel = readMaterial(*this, st, "[steel]");
     in.web_height_m = requirePositive(st, "web_height_m", "[steel]");
     in.web_thickness_m = requirePositive(st, "web_thickness_m", "[steel]");
     in.web_spacing_m = requirePositive(st, "web_spacing_m", "[steel]");
@@ -110,7 +103,7 @@ ViaductInput ViaductReader::read() const {
 
     const toml::table& sl = table(root, "slab");
     checkKeys(sl, {"E_Pa", "poisson", "density_kg_m3", "width_m", "thickness_m"}, "[slab]");
-    in.concrete = readMaterial(sl, "[slab]");
+    in.concrete = readMaterial(*this, sl, "[slab]");
     in.slab_width_m = requirePositive(sl, "width_m", "[slab]");
     if (in.slab_width_m < 2 * in.web_spacing_m)
         fail(sl.get("width_m"), "[slab].width_m must reach over the outer webs");
@@ -123,7 +116,7 @@ ViaductInput ViaductReader::read() const {
 
     const toml::table& ba = table(root, "ballast");
     checkKeys(ba, {"E_Pa", "poisson", "density_kg_m3", "width_m", "depth_m"}, "[ballast]");
-    in.ballast = readMaterial(ba, "[ballast]");
+    in.ballast = readMaterial(*this, ba, "[ballast]");
     in.ballast_width_m = requirePositive(ba, "width_m", "[ballast]");
     if (in.ballast_width_m > in.slab_width_m)
         fail(ba.get("width_m"), "[ballast].width_m must not exceed the slab's width");
@@ -131,7 +124,7 @@ ViaductInput ViaductReader::read() const {
 
     const toml::table& lp = table(root, "lateral_panels");
     checkKeys(lp, {"E_Pa", "poisson", "density_kg_m3", "width_m", "height_m"}, "[lateral_panels]");
-    in.panel = readMaterial(lp, "[lateral_panels]");
+    in.panel = readMaterial(*this, lp, "[lateral_panels]");
     in.panel_width_m = requirePositive(lp, "width_m", "[lateral_panels]");
     in.panel_height_m = requirePositive(lp, "height_m", "[lateral_panels]");
 
@@ -147,7 +140,7 @@ ViaductInput ViaductReader::read() const {
     for (double c : in.track_centres_y_m)
         if (std::abs(c) + in.rail_spacing_m / 2 > in.ballast_width_m / 2)
             fail(tr.get("track_centres_y_m"), "[track]: every rail must lie on the ballast");
-    in.rail = readMaterial(tr, "[track]", "rail_E_Pa", "rail_poisson", "rail_density_kg_m3");
+    in.rail = readMaterial(*this, tr, "[track]", "rail_E_Pa", "rail_poisson", "rail_density_kg_m3");
     in.rail_A_m2 = requirePositive(tr, "rail_A_m2", "[track]");
     in.rail_Iy_m4 = requirePositive(tr, "rail_Iy_m4", "[track]");
     in.rail_Iz_m4 = requirePositive(tr, "rail_Iz_m4", "[track]");
