@@ -15,6 +15,7 @@ add_library(trainbridge_core STATIC
   bridge/beam_element.cpp
   bridge/section_properties.cpp
   bridge/shell_element.cpp
+  bridge/solid_element.cpp
   bridge/fe_assembly.cpp
   bridge/sparse_ldlt.cpp
   bridge/modal_solver.cpp

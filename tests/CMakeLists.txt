@@ -48,6 +48,7 @@ add_dependencies(cli_tests trainbridge)
 trainbridge_test(bridge_tests
   bridge/beam_element_test.cpp
   bridge/shell_element_test.cpp
+  bridge/solid_element_test.cpp
   bridge/fe_assembly_test.cpp
   bridge/modal_solver_test.cpp
   bridge/fe_model_reader_test.cpp
@@ -59,6 +60,8 @@ trainbridge_test(bridge_tests
   SLOW ViaductModeShapes.SymmetryIsMirrorImageAboutThePiers ViaductModel.MassPerSpanIsTheStudys
     BridgeLoader.ViaductModesAreCachedAndRebuiltWhenTheModelChanges
     ViaductModel.ShellModelModesAreAccurateAndItsFirstBendingIsTheDocumentedOne
+    SolidElement.BlockOnRollersConvergesToExactElasticity
+    SolidElement.ThinPlateOfOneSolidThroughTheThicknessConvergesToKirchhoff
 )
 trainbridge_test(coupling_tests coupling/wheel_rail_contact_test.cpp
   coupling/monolithic_solver_test.cpp coupling/staggered_solver_test.cpp

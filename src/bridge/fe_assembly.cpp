@@ -2,6 +2,7 @@
 
 #include "bridge/beam_element.h"
 #include "bridge/shell_element.h"
+#include "bridge/solid_element.h"
 #include "io/input_error.h"
 
 #include <Eigen/Geometry>
@@ -76,6 +77,31 @@ void addShells(const FeModel& m, Triplets& K, Triplets& M) {
         for (int i = 0; i < 24; ++i)
             for (int j = 0; j < 24; ++j) {
                 const int gi = 6 * sh.nodes[i / 6] + i % 6, gj = 6 * sh.nodes[j / 6] + j % 6;
+                K.emplace_back(gi, gj, e24.K(i, j));
+                M.emplace_back(gi, gj, e24.M(i, j));
+            }
+    }
+}
+
+void addSolids(const FeModel& m, Triplets& K, Triplets& M) {
+    for (size_t e = 0; e < m.solids.size(); ++e) {
+        const FeSolid& so = m.solids[e];
+        const std::string what = "solid " + std::to_string(e);
+        for (int n : so.nodes) checkNode(m, n, what);
+        if (so.material < 0 || so.material >= static_cast<int>(m.solid_materials.size()))
+            fail(m, what + ": material " + std::to_string(so.material) + " out of range");
+        const SolidMaterial& s = m.solid_materials[so.material];
+        if (!(s.E_Pa > 0 && s.density_kg_m3 >= 0 && s.poisson > -1 && s.poisson < 0.5))
+            fail(m, "material '" + s.name + "': E must be positive, density not negative, "
+                    "Poisson's ratio in (-1, 0.5)");
+        std::array<Eigen::Vector3d, 8> x;
+        for (int i = 0; i < 8; ++i) x[i] = m.nodes_m[so.nodes[i]];
+        const std::string bad = checkSolidGeometry(x);
+        if (!bad.empty()) fail(m, what + ": " + bad);
+        const SolidMatrices e24 = calcSolidMatrices(s, x);
+        for (int i = 0; i < 24; ++i)
+            for (int j = 0; j < 24; ++j) {
+                const int gi = 6 * so.nodes[i / 3] + i % 3, gj = 6 * so.nodes[j / 3] + j % 3;
                 K.emplace_back(gi, gj, e24.K(i, j));
                 M.emplace_back(gi, gj, e24.M(i, j));
             }
@@ -170,6 +196,20 @@ SparseMatrix buildReduction(const FeModel& m) {
     return T;
 }
 
+// Selects the columns of T in which something has stiffness or mass: the
+// others (the rotations of nodes carried only by solids, say) would leave K
+// singular for no motion of the structure.
+SparseMatrix selectLoadedColumns(const SparseMatrix& K, const SparseMatrix& M) {
+    const Eigen::VectorXd k = K.diagonal(), m = M.diagonal();
+    Triplets s;
+    int kept = 0;
+    for (int j = 0; j < K.cols(); ++j)
+        if (k[j] != 0 || m[j] != 0) s.emplace_back(j, kept++, 1.0);
+    SparseMatrix S(K.cols(), kept);
+    S.setFromTriplets(s.begin(), s.end());
+    return S;
+}
+
 }  // namespace
 
 FeSystem assembleFeSystem(const FeModel& model) {
@@ -177,15 +217,19 @@ FeSystem assembleFeSystem(const FeModel& model) {
     Triplets k, m;
     addBeams(model, k, m);
     addShells(model, k, m);
+    addSolids(model, k, m);
     addSpringsAndMasses(model, k, m);
     const int n = model.getDofCount();
     SparseMatrix K(n, n), M(n, n);
     K.setFromTriplets(k.begin(), k.end());
     M.setFromTriplets(m.begin(), m.end());
+    const SparseMatrix T = buildReduction(model);
+    const SparseMatrix Kt = T.transpose() * K * T, Mt = T.transpose() * M * T;
+    const SparseMatrix S = selectLoadedColumns(Kt, Mt);
     FeSystem sys;
-    sys.T = buildReduction(model);
-    sys.K = sys.T.transpose() * K * sys.T;
-    sys.M = sys.T.transpose() * M * sys.T;
+    sys.T = T * S;
+    sys.K = S.transpose() * Kt * S;
+    sys.M = S.transpose() * Mt * S;
     sys.K.prune(0.0);
     sys.M.prune(0.0);
     return sys;

@@ -1,7 +1,9 @@
 // Sparse assembly of an FeModel: global K and M over every node dof, then
 // the supports and links eliminated by a sparse transformation,
 // u_full = T u, so that K = T' K_full T and M = T' M_full T are the
-// matrices of the independent dofs.
+// matrices of the independent dofs. A dof in which no element, spring or
+// mass puts stiffness or mass (a rotation of a node carried only by solids)
+// is no independent dof: T has no column for it.
 #pragma once
 
 #include "bridge/fe_model.h"
@@ -18,7 +20,8 @@ struct FeSystem {
 };
 
 // Throws InputError (naming model.source and the element) for references
-// out of range, non-positive properties, zero-length beams and link chains.
+// out of range, non-positive properties, zero-length beams, shells and solids
+// of impossible geometry, and link chains.
 FeSystem assembleFeSystem(const FeModel& model);
 
 }  // namespace tb

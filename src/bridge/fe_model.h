@@ -1,9 +1,11 @@
 // A finite-element model of a bridge: nodes with six dofs (ux uy uz rx ry rz
 // along and about the global x (along the bridge), y (lateral), z (up)),
 // 3D Timoshenko beams with eccentric connections, flat four-node shells,
-// springs between two nodes per direction, point masses, rigid links and
-// coupled dofs, supports.
+// eight-node solids, springs between two nodes per direction, point masses,
+// rigid links and coupled dofs, supports.
 #pragma once
+
+#include "bridge/material.h"
 
 #include <Eigen/Core>
 
@@ -47,6 +49,17 @@ struct FeShell {
     int section = -1;
 };
 
+struct SolidMaterial : Material {
+    std::string name;
+};
+
+// Nodes 0-3 around one face, turning right-handed about the direction to the
+// opposite face 4-7, node i + 4 opposite node i (solid_element.h).
+struct FeSolid {
+    std::array<int, 8> nodes{-1, -1, -1, -1, -1, -1, -1, -1};
+    int material = -1;
+};
+
 struct FeSpring {
     int node1 = -1, node2 = -1;
     DofValues stiffness{};  // per global dof, N/m or N m/rad
@@ -79,6 +92,8 @@ struct FeModel {
     std::vector<FeBeam> beams;
     std::vector<ShellSection> shell_sections;
     std::vector<FeShell> shells;
+    std::vector<SolidMaterial> solid_materials;
+    std::vector<FeSolid> solids;
     std::vector<FeSpring> springs;
     std::vector<FePointMass> masses;
     std::vector<FeLink> links;
