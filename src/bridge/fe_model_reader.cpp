@@ -1,6 +1,8 @@
 #include "bridge/fe_model_reader.h"
 
-#include "io/toml_reader.h"
+#include "bridge/material_reader.h"
+#include "bridge/shell_element.h"
+#include "bridge/solid_element.h"
 
 #include <algorithm>
 #include <map>
@@ -21,10 +23,16 @@ private:
     Eigen::Vector3d readVector(const toml::table& t, const char* key, const Eigen::Vector3d& fallback,
                                const std::string& where) const;
     void readSection(const toml::table& t, const std::string& where);
+    void readMaterialTable(const toml::table& t, const std::string& where);
+    int findMaterial(const toml::table& t, const std::string& where) const;
+    template <size_t N>
+    std::array<int, N> readNodes(const toml::table& t, const std::string& where) const;
     void readElement(const toml::table& t, const std::string& where);
 
     FeModel model_;
     std::map<std::string, int> section_index_;
+    std::map<std::string, int> material_index_;  // into model_.solid_materials
+    std::map<std::pair<int, double>, int> shell_section_index_;  // material, thickness
 };
 
 int FeModelReader::readNode(const toml::node* n, const std::string& where) const {
@@ -80,6 +88,35 @@ void FeModelReader::readSection(const toml::table& t, const std::string& where) 
     model_.sections.push_back(s);
 }
 
+void FeModelReader::readMaterialTable(const toml::table& t, const std::string& where) {
+    checkKeys(t, {"name", "E_Pa", "poisson", "density_kg_m3"}, where);
+    SolidMaterial m;
+    m.name = require<std::string>(t, "name", where);
+    static_cast<Material&>(m) = readMaterial(*this, t, where);
+    if (material_index_.count(m.name)) fail(&t, where + ": material '" + m.name + "' defined twice");
+    material_index_[m.name] = model_.solid_materials.size();
+    model_.solid_materials.push_back(m);
+}
+
+int FeModelReader::findMaterial(const toml::table& t, const std::string& where) const {
+    const std::string name = require<std::string>(t, "material", where);
+    auto it = material_index_.find(name);
+    if (it == material_index_.end())
+        fail(t.get("material"), where + ": no material named '" + name + "'");
+    return it->second;
+}
+
+template <size_t N>
+std::array<int, N> FeModelReader::readNodes(const toml::table& t, const std::string& where) const {
+    const toml::array* a = t["nodes"].as_array();
+    if (!a || a->size() != N)
+        fail(t.get("nodes") ? t.get("nodes") : &t,
+             where + " needs nodes = [" + std::to_string(N) + " node numbers]");
+    std::array<int, N> nodes;
+    for (size_t i = 0; i < N; ++i) nodes[i] = readNode(a->get(i), where + ".nodes");
+    return nodes;
+}
+
 void FeModelReader::readElement(const toml::table& t, const std::string& where) {
     const std::string type = require<std::string>(t, "type", where);
     auto twoNodes = [&](int& a, int& b) {
@@ -102,6 +139,34 @@ void FeModelReader::readElement(const toml::table& t, const std::string& where) 
         b.offset2_m = readVector(t, "offset2_m", Eigen::Vector3d::Zero(), where);
         b.up = readVector(t, "up", Eigen::Vector3d::UnitZ(), where);
         model_.beams.push_back(b);
+    } else if (type == "shell") {
+        checkKeys(t, {"type", "nodes", "material", "thickness_m"}, where);
+        FeShell sh;
+        sh.nodes = readNodes<4>(t, where);
+        const int material = findMaterial(t, where);
+        const double thickness = requirePositive(t, "thickness_m", where);
+        std::array<Eigen::Vector3d, 4> x;
+        for (int i = 0; i < 4; ++i) x[i] = model_.nodes_m[sh.nodes[i]];
+        const std::string bad = checkShellGeometry(x);
+        if (!bad.empty()) fail(t.get("nodes"), where + " (shell): " + bad);
+        auto [it, added] = shell_section_index_.try_emplace({material, thickness},
+                                                            model_.shell_sections.size());
+        if (added) {
+            const SolidMaterial& m = model_.solid_materials[material];
+            model_.shell_sections.push_back({m.name, m.E_Pa, m.poisson, m.density_kg_m3, thickness});
+        }
+        sh.section = it->second;
+        model_.shells.push_back(sh);
+    } else if (type == "solid") {
+        checkKeys(t, {"type", "nodes", "material"}, where);
+        FeSolid so;
+        so.nodes = readNodes<8>(t, where);
+        so.material = findMaterial(t, where);
+        std::array<Eigen::Vector3d, 8> x;
+        for (int i = 0; i < 8; ++i) x[i] = model_.nodes_m[so.nodes[i]];
+        const std::string bad = checkSolidGeometry(x);
+        if (!bad.empty()) fail(t.get("nodes"), where + " (solid): " + bad);
+        model_.solids.push_back(so);
     } else if (type == "spring") {
         checkKeys(t, {"type", "nodes", "stiffness_N_m", "rotational_stiffness_Nm_rad"}, where);
         FeSpring s;
@@ -138,13 +203,15 @@ void FeModelReader::readElement(const toml::table& t, const std::string& where) 
         model_.links.push_back(l);
     } else {
         fail(t.get("type"), where + ": unknown element type '" + type +
-                                "', expected beam, spring, mass, rigid_link or coupled_dofs");
+                                "', expected beam, shell, solid, spring, mass, rigid_link or "
+                                "coupled_dofs");
     }
 }
 
 FeModel FeModelReader::read() {
     const toml::table root = parse();
-    checkKeys(root, {"type", "nodes", "sections", "elements", "supports"}, "the model");
+    checkKeys(root, {"type", "nodes", "sections", "materials", "elements", "supports"},
+              "the model");
     if (require<std::string>(root, "type", "the model") != "fe")
         fail(root.get("type"), "this reader takes type = \"fe\"");
     model_.source = getPath();
@@ -171,6 +238,8 @@ FeModel FeModelReader::read() {
         }
     };
     forEachTable("sections", [&](const toml::table& t, const std::string& w) { readSection(t, w); });
+    forEachTable("materials",
+                 [&](const toml::table& t, const std::string& w) { readMaterialTable(t, w); });
     forEachTable("elements", [&](const toml::table& t, const std::string& w) { readElement(t, w); });
     forEachTable("supports", [&](const toml::table& t, const std::string& w) {
         checkKeys(t, {"node", "fixed"}, w);
