@@ -315,8 +315,8 @@ TEST(SolidElement, ThinPlateOfOneSolidThroughTheThicknessConvergesToKirchhoff) {
     // thickness: hard simple support (w and the tangential displacement held
     // on the edges' top and bottom nodes). The trilinear rotation's xy term
     // has no counterpart in dw/dx: a transverse shear that stiffens a plate
-    // in twist as (element / thickness)^2, 19% at elements 12.5 thicknesses
-    // wide, 1.5% at 6.25, 0.15% at 3.1.
+    // in twist, the more the wider the elements are than thick: 19% at 12.5
+    // thicknesses, 1.5% at 6.25, 0.15% at 3.1 (a tenth at each halving).
     const double a = 1.0, t = 0.01;
     const SolidMaterial s = makeSteel();
     const double D = s.E_Pa * t * t * t / (12 * (1 - s.poisson * s.poisson));
