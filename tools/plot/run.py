@@ -1,7 +1,8 @@
 """The time histories of a `trainbridge run` as the study shows them: the
 displacement at a mid-span sensor (Fig. 15), the accelerations filtered at
 30 Hz (Figs. 16a, 17a) and the car bodies' vertical accelerations (Fig. 18).
-Reads RUN_DIR/bridge.csv and vehicles.csv; writes one PNG."""
+Reads RUN_DIR/bridge.csv and vehicles.csv; writes one PNG.
+The draw_* functions are shared with paper_figures.py."""
 import sys
 
 import matplotlib
@@ -12,6 +13,32 @@ import matplotlib.pyplot as plt
 from csv_table import read
 
 
+def columns(header, suffix):
+    """The indices of the columns whose names end in suffix."""
+    return [i for i, h in enumerate(header) if h.endswith(suffix)]
+
+
+def _draw(ax, t, table, header, cols, scale, ylabel, style):
+    for i in cols:
+        ax.plot(t, scale * table[:, i], **{"label": header[i].split("_")[0], **style})
+    ax.set_ylabel(ylabel)
+
+
+def draw_displacements(ax, bh, b, cols, **style):
+    """bridge.csv's displacement columns cols, in mm, against time."""
+    _draw(ax, b[:, 0], b, bh, cols, 1e3, "displacement (mm)", {"lw": 0.8, **style})
+
+
+def draw_filtered(ax, bh, b, cols, **style):
+    """bridge.csv's filtered acceleration columns cols against time."""
+    _draw(ax, b[:, 0], b, bh, cols, 1.0, "acceleration, 30 Hz low-pass (m/s²)", {"lw": 0.6, **style})
+
+
+def draw_carbodies(ax, vh, v, cols, **style):
+    """vehicles.csv's car-body acceleration columns cols against time."""
+    _draw(ax, v[:, 0], v, vh, cols, 1.0, "car-body vertical acceleration (m/s²)", {"lw": 0.6, **style})
+
+
 def main():
     if len(sys.argv) < 2:
         sys.exit("usage: tools/plot/run RUN_DIR [OUT.png]")
@@ -19,20 +46,10 @@ def main():
     out = sys.argv[2] if len(sys.argv) > 2 else run + "/run.png"
     bh, b = read(run + "/bridge.csv")
     vh, v = read(run + "/vehicles.csv")
-    t = b[:, 0]
-    disp = [i for i, h in enumerate(bh) if h.endswith("_displacement_m")]
-    filt = [i for i, h in enumerate(bh) if h.endswith("_acceleration_filtered_mps2")]
-    cars = [i for i, h in enumerate(vh) if h.endswith("_carbody_vertical_acceleration_mps2")]
     fig, ax = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
-    for i in disp:
-        ax[0].plot(t, 1e3 * b[:, i], lw=0.8, label=bh[i].split("_")[0])
-    ax[0].set_ylabel("displacement (mm)")
-    for i in filt:
-        ax[1].plot(t, b[:, i], lw=0.6, label=bh[i].split("_")[0])
-    ax[1].set_ylabel("acceleration, 30 Hz low-pass (m/s²)")
-    for i in cars:
-        ax[2].plot(v[:, 0], v[:, i], lw=0.6, label=vh[i].split("_")[0])
-    ax[2].set_ylabel("car-body vertical acceleration (m/s²)")
+    draw_displacements(ax[0], bh, b, columns(bh, "_displacement_m"))
+    draw_filtered(ax[1], bh, b, columns(bh, "_acceleration_filtered_mps2"))
+    draw_carbodies(ax[2], vh, v, columns(vh, "_carbody_vertical_acceleration_mps2"))
     ax[2].set_xlabel("time (s)")
     for a in ax:
         a.grid(alpha=0.3)

@@ -1,7 +1,8 @@
 """The one-third-octave band RMS spectra of a run (RUN_DIR/third_octave.csv):
 the bridge's accelerations at its points, as the study's Figs. 16c, 17c and
 22c, and the vertical and lateral floor accelerations of the first vehicle
-and of the vehicle with the largest vertical floor RMS. Writes one PNG."""
+and of the vehicle with the largest vertical floor RMS. Writes one PNG.
+bars and band_axes are shared with paper_figures.py."""
 import sys
 
 import matplotlib
@@ -13,10 +14,19 @@ import numpy as np
 from csv_table import read
 
 
-def bars(ax, f, rms, label):
+def bars(ax, f, rms, label, **style):
     """Band RMS as steps over the bands (edges at the centre times 10^(+-1/20))."""
     edges = np.append(f * 10 ** -0.05, f[-1] * 10 ** 0.05)
-    ax.stairs(rms, edges, label=label)
+    ax.stairs(rms, edges, label=label, **style)
+
+
+def band_axes(a):
+    """A log band-centre axis, band RMS on the other, grid and legend."""
+    a.set_xscale("log")
+    a.set_xlabel("one-third-octave band centre (Hz)")
+    a.set_ylabel("band RMS (m/s²)")
+    a.grid(True, which="both", lw=0.3)
+    a.legend(fontsize=8)
 
 
 def main():
@@ -40,11 +50,7 @@ def main():
             bars(ax[1], f, d[:, i], h[i].replace("_acceleration_mps2", ""))
         ax[1].set_title("floor centre accelerations")
     for a in ax:
-        a.set_xscale("log")
-        a.set_xlabel("one-third-octave band centre (Hz)")
-        a.set_ylabel("band RMS (m/s²)")
-        a.grid(True, which="both", lw=0.3)
-        a.legend(fontsize=8)
+        band_axes(a)
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     print(out)
