@@ -17,6 +17,10 @@ struct ViaductInput {
     double span_length_m = 0, pier_gap_m = 0, max_shell_width_m = 0;
     bool paired_bearings = false;
     bool shell = false;  // girder_model: shells, or one beam
+    // deck_model (shell girder only): the slab, the ballast and the lateral
+    // panels as eight-node solids (the study's Table 3), or the slab as
+    // shells under ballast and panels as beams.
+    bool solid_deck = false;
     Material steel{}, concrete{}, ballast{}, panel{}, rail{};
     double web_height_m = 0, web_thickness_m = 0, web_spacing_m = 0;
     double bottom_flange_width_m = 0, bottom_flange_thickness_m = 0;

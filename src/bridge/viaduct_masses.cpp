@@ -1,5 +1,7 @@
 #include "bridge/viaduct_masses.h"
 
+#include "bridge/solid_element.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -16,7 +18,10 @@ void calcViaductMasses(ViaductModel& v) {
     v.span_mass_kg.assign(v.spans, 0);
     const double period = v.span_length_m + v.pier_gap_m;
     double total = 0, first_z = 0, second = 0;  // sums of m, m z, m (y^2 + z^2)
-    auto addMass = [&](const Eigen::Vector3d& x, double mass) {
+    v.node_mass_kg.assign(m.nodes_m.size(), 0);
+    // At node `node`, standing at x (a beam's end on its offset).
+    auto addMass = [&](int node, const Eigen::Vector3d& x, double mass) {
+        v.node_mass_kg[node] += mass;
         v.span_mass_kg[std::min(v.spans - 1, static_cast<int>(x.x() / period))] += mass;
         total += mass;
         first_z += mass * x.z();
@@ -27,8 +32,8 @@ void calcViaductMasses(ViaductModel& v) {
         const Eigen::Vector3d x1 = m.nodes_m[b.node1] + b.offset1_m, x2 = m.nodes_m[b.node2] + b.offset2_m;
         const double L = (x2 - x1).norm();
         const double mass = (sec.density_kg_m3 * sec.A_m2 + sec.added_mass_kg_m) * L;
-        addMass(x1, mass / 2);
-        addMass(x2, mass / 2);
+        addMass(b.node1, x1, mass / 2);
+        addMass(b.node2, x2, mass / 2);
         second += sec.density_kg_m3 * (sec.Iy_m4 + sec.Iz_m4) * L;
     }
     for (const FeShell& sh : m.shells) {
@@ -36,9 +41,19 @@ void calcViaductMasses(ViaductModel& v) {
         const Eigen::Vector3d* x[4];
         for (int i = 0; i < 4; ++i) x[i] = &m.nodes_m[sh.nodes[i]];
         const double area = 0.5 * ((*x[2] - *x[0]).cross(*x[3] - *x[1])).norm();
-        for (int i = 0; i < 4; ++i) addMass(*x[i], sec.density_kg_m3 * sec.thickness_m * area / 4);
+        for (int i = 0; i < 4; ++i) addMass(sh.nodes[i], *x[i], sec.density_kg_m3 * sec.thickness_m * area / 4);
     }
-    for (const FePointMass& p : m.masses) addMass(m.nodes_m[p.node], p.mass_kg);
+    for (const FeSolid& e : m.solids) {
+        std::array<Eigen::Vector3d, 8> x;
+        for (int i = 0; i < 8; ++i) x[i] = m.nodes_m[e.nodes[i]];
+        // A rigid translation's kinetic mass: the sum of one direction's block, rho V.
+        const Eigen::Matrix<double, 24, 24> M = calcSolidMatrices(m.solid_materials[e.material], x).M;
+        double mass = 0;
+        for (int i = 0; i < 24; i += 3)
+            for (int j = 0; j < 24; j += 3) mass += M(i, j);
+        for (int i = 0; i < 8; ++i) addMass(e.nodes[i], x[i], mass / 8);
+    }
+    for (const FePointMass& p : m.masses) addMass(p.node, m.nodes_m[p.node], p.mass_kg);
     v.mass_centre_z_m = first_z / total;
     v.radius_of_gyration_m = std::sqrt(second / total - v.mass_centre_z_m * v.mass_centre_z_m);
 }

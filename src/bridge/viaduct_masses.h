@@ -6,7 +6,7 @@
 
 namespace tb {
 
-// Fills v.span_mass_kg, v.mass_centre_z_m and v.radius_of_gyration_m from v.fe.
+// Fills v.span_mass_kg, v.node_mass_kg, v.mass_centre_z_m and v.radius_of_gyration_m from v.fe.
 void calcViaductMasses(ViaductModel& v);
 
 }  // namespace tb

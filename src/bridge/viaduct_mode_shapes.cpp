@@ -16,32 +16,37 @@ ViaductModeShape classifyViaductMode(const ViaductModel& v, const FeSystem& sys,
     // squares, the uy, uz of a set of nodes of a station, v read at the
     // deck's centre of mass: so that w^2, (r theta)^2 and v^2, r the radius of
     // gyration, compare the kinetic energies of the three motions.
-    auto fitRigidSection = [&](const std::vector<int>& nodes, double* residual) {
+    // With weights (the nodes' masses), the fit's residual is the kinetic
+    // energy of the section's deformation, up to the factor w^2 / 2.
+    auto fitRigidSection = [&](const std::vector<int>& nodes, bool weighted, double* residual) {
         Eigen::MatrixXd A(2 * nodes.size(), 3);
         Eigen::VectorXd b(2 * nodes.size());
         for (size_t i = 0; i < nodes.size(); ++i) {
             const Eigen::Vector3d& x = v.fe.nodes_m[nodes[i]];
-            A.row(2 * i) << 0, v.mass_centre_z_m - x.z(), 1;
-            A.row(2 * i + 1) << 1, x.y(), 0;
-            b[2 * i] = u[6 * nodes[i] + 1];
-            b[2 * i + 1] = u[6 * nodes[i] + 2];
+            const double w = weighted ? std::sqrt(v.node_mass_kg[nodes[i]]) : 1;
+            A.row(2 * i) << 0, w * (v.mass_centre_z_m - x.z()), w;
+            A.row(2 * i + 1) << w, w * x.y(), 0;
+            b[2 * i] = w * u[6 * nodes[i] + 1];
+            b[2 * i + 1] = w * u[6 * nodes[i] + 2];
         }
         const Eigen::Vector3d c = A.colPivHouseholderQr().solve(b);
         if (residual) *residual = (A * c - b).squaredNorm();
         return c;
     };
     // Per span, the motion of the closed cells at each station (the flapping
-    // of the slab's cantilevers is not the box's twist); the whole deck's
-    // departure from a rigid section says how much the section deforms.
+    // of the slab's cantilevers is not the box's twist); how much of the
+    // whole deck's kinetic energy is not a rigid motion of its section says
+    // how much the section deforms (thin webs breathing carry little of it).
     ViaductModeShape r;
     std::vector<std::vector<Eigen::Vector3d>> motion(v.spans);  // (w, r theta, v)
     double deformation = 0, total = 0;
     for (const ViaductStation& s : v.stations) {
         double residual;
-        fitRigidSection(s.deck, &residual);
+        fitRigidSection(s.deck, true, &residual);
         deformation += residual;
-        for (int n : s.deck) total += u[6 * n + 1] * u[6 * n + 1] + u[6 * n + 2] * u[6 * n + 2];
-        const Eigen::Vector3d c = fitRigidSection(s.box, nullptr);
+        for (int n : s.deck)
+            total += v.node_mass_kg[n] * (u[6 * n + 1] * u[6 * n + 1] + u[6 * n + 2] * u[6 * n + 2]);
+        const Eigen::Vector3d c = fitRigidSection(s.box, false, nullptr);
         motion[s.span].emplace_back(c[0], c[1] * v.radius_of_gyration_m, c[2]);
     }
     Eigen::Vector3d energy = Eigen::Vector3d::Zero();

@@ -53,9 +53,14 @@ public:
 private:
     // The node numbers of one station's cross-section.
     struct Nodes {
-        // shell: the mesh lines (webs from the foot, a flange node, to the top)
+        // shell: the mesh lines (webs from the foot, a flange node, to the top;
+        // the slab's mid-plane, or its underside for a solid deck)
         std::vector<int> flange, slab;
         std::array<std::vector<int>, 3> web;
+        // solid deck, per slab mesh line (-1 where there is none): the slab's
+        // top, the ballast's top, the panels' top; each top flange's two edges
+        std::vector<int> slab_top, ballast_top, panel_top;
+        std::array<std::array<int, 2>, 3> top_flange_edges{};
         // beam: the steel box's node on the bearing line and the slab's
         int steel = -1, slab_node = -1;
     };
@@ -63,6 +68,21 @@ private:
     int addNode(double x, double y, double z) {
         m_.nodes_m.emplace_back(x, y, z);
         return m_.nodes_m.size() - 1;
+    }
+    int addSolidMaterial(const std::string& name, const Material& mat) {
+        SolidMaterial m;
+        static_cast<Material&>(m) = mat;
+        m.name = name;
+        m_.solid_materials.push_back(m);
+        return m_.solid_materials.size() - 1;
+    }
+    // A brick between two stations over one interval [i, i + 1] of the slab's
+    // mesh lines, from the `bottom` nodes to the `top` ones (solid_element.h's order).
+    void addBrick(const std::vector<int>& p_bottom, const std::vector<int>& p_top, const std::vector<int>& q_bottom,
+                  const std::vector<int>& q_top, size_t i, int material) {
+        m_.solids.push_back({{p_bottom[i], q_bottom[i], q_bottom[i + 1], p_bottom[i + 1], p_top[i], q_top[i],
+                              q_top[i + 1], p_top[i + 1]},
+                             material});
     }
     int addShellSection(const std::string& name, const Material& mat, double t) {
         m_.shell_sections.push_back({name, mat.E_Pa, mat.poisson, mat.density_kg_m3, t});
@@ -108,7 +128,9 @@ private:
     void addShellGirder(ViaductStation& s, Nodes& nd, double tributary, int j);
     void addBeamGirder(ViaductStation& s, Nodes& nd, double tributary);
     void addTrack(ViaductStation& s, const Nodes& nd, double tributary);
+    void addSolidDeck(ViaductStation& s, Nodes& nd);
     void connectShellGirder(const Nodes& p, const Nodes& q);
+    void connectSolidDeck(const Nodes& p, const Nodes& q);
     void connectBeamGirder(const Nodes& p, const Nodes& q);
     void connectOverPier(const ViaductStation& a, const Nodes& p, const ViaductStation& b, const Nodes& q);
 
@@ -124,6 +146,9 @@ private:
     int sec_flange_ = -1, sec_web_ = -1, sec_diaphragm_ = -1, sec_slab_ = -1, sec_top_flange_ = -1;
     int sec_web_stiffener_ = -1, sec_flange_stiffener_ = -1, sec_frame_ = -1;
     std::vector<int> sec_ballast_strip_;  // per slab node, -1 off the ballast
+    // solid deck
+    int mat_slab_ = -1, mat_ballast_ = -1, mat_panel_ = -1, sec_top_flange_plate_ = -1;
+    double z_slab_top_ = 0;
     // beam
     int sec_box_ = -1, sec_slab_beam_ = -1, sec_ballast_ = -1;
     double box_centroid_z_ = 0;
@@ -149,6 +174,7 @@ ViaductBuilder::ViaductBuilder(ViaductInput input, const std::string& source) : 
     const double z_bottom = in.shell ? in.bottom_flange_thickness_m / 2 : in.bottom_flange_thickness_m;
     z_interface_ = z_bottom + in.web_height_m + in.top_flange_thickness_m;
     z_slab_ = z_interface_ + in.slab_thickness_m / 2;
+    z_slab_top_ = z_interface_ + in.slab_thickness_m;
     z_seat_ = z_interface_ + in.slab_thickness_m + in.ballast_depth_m;
     z_rail_ = z_seat_ + in.rail_height_m / 2;
     sec_panel_ = addRectangle("lateral panel", in.panel, in.panel_width_m, in.panel_height_m);
@@ -163,8 +189,15 @@ void ViaductBuilder::makeShellSections() {
     const double sw = in_.web_spacing_m, h = in_.max_shell_width_m;
     flange_y_ = calcMeshLine({-sw, 0, sw}, h);
     web_z_ = calcMeshLine({0, z_interface_ - in_.top_flange_thickness_m / 2}, h);
-    std::vector<double> slab_points{-in_.slab_width_m / 2, -sw, 0, sw, in_.slab_width_m / 2};
+    const double half_slab = in_.slab_width_m / 2;
+    std::vector<double> slab_points{-half_slab, -sw, 0, sw, half_slab};
     slab_points.insert(slab_points.end(), v_.rail_y_m.begin(), v_.rail_y_m.end());
+    if (in_.solid_deck)  // the bricks' edges: panels, ballast, the top flanges' edges
+        for (double side : {-1.0, 1.0}) {
+            slab_points.push_back(side * (half_slab - in_.panel_width_m));
+            slab_points.push_back(side * in_.ballast_width_m / 2);
+            for (double y : web_y_) slab_points.push_back(y + side * in_.top_flange_width_m / 2);
+        }
     slab_y_ = calcMeshLine(slab_points, h);
     // The flange between the outer webs carries the whole flange, its
     // overhangs included: the same area at the same height.
@@ -172,8 +205,6 @@ void ViaductBuilder::makeShellSections() {
                                   in_.bottom_flange_thickness_m * in_.bottom_flange_width_m / (2 * sw));
     sec_web_ = addShellSection("web", in_.steel, in_.web_thickness_m);
     sec_diaphragm_ = addShellSection("end diaphragm", in_.steel, in_.end_diaphragm_thickness_m);
-    sec_slab_ = addShellSection("slab", in_.concrete, in_.slab_thickness_m);
-    sec_top_flange_ = addRectangle("top flange", in_.steel, in_.top_flange_width_m, in_.top_flange_thickness_m);
     // Stiffeners: flats standing out of the web or the bottom flange, centred
     // on it (on a web, a flat on each side, half as wide).
     sec_web_stiffener_ = addRectangle("web stiffener", in_.steel, in_.stiffener_width_m, in_.stiffener_thickness_m);
@@ -182,6 +213,15 @@ void ViaductBuilder::makeShellSections() {
     const double A = in_.cross_frame_area_m2;
     sec_frame_ = addBeamSection("cross-frame diagonal", in_.steel, A, A * kBarGyrationRadius2_m2,
                                 A * kBarGyrationRadius2_m2, 2 * kBarGyrationRadius2_m2 * A, 0, 0);
+    if (in_.solid_deck) {
+        mat_slab_ = addSolidMaterial("slab", in_.concrete);
+        mat_ballast_ = addSolidMaterial("ballast", in_.ballast);
+        mat_panel_ = addSolidMaterial("lateral panel", in_.panel);
+        sec_top_flange_plate_ = addShellSection("top flange", in_.steel, in_.top_flange_thickness_m);
+        return;
+    }
+    sec_slab_ = addShellSection("slab", in_.concrete, in_.slab_thickness_m);
+    sec_top_flange_ = addRectangle("top flange", in_.steel, in_.top_flange_width_m, in_.top_flange_thickness_m);
     // Ballast: a strip over each slab node, as wide as the node's share of the ballast.
     const double half = in_.ballast_width_m / 2;
     for (size_t i = 0; i < slab_y_.size(); ++i) {
@@ -224,7 +264,10 @@ void ViaductBuilder::makeBeamSections() {
 
 void ViaductBuilder::addShellGirder(ViaductStation& s, Nodes& nd, double tributary, int j) {
     for (double y : flange_y_) nd.flange.push_back(addNode(s.x_m, y, 0));
-    for (double y : slab_y_) nd.slab.push_back(addNode(s.x_m, y, z_slab_));
+    if (in_.solid_deck)
+        addSolidDeck(s, nd);
+    else
+        for (double y : slab_y_) nd.slab.push_back(addNode(s.x_m, y, z_slab_));
     std::vector<int> steel = nd.flange;
     const double k_stud = in_.stud_N_m * in_.studs_per_m * tributary / 3;  // a third over each web
     for (int g = 0; g < 3; ++g) {
@@ -234,10 +277,29 @@ void ViaductBuilder::addShellGirder(ViaductStation& s, Nodes& nd, double tributa
             steel.push_back(nd.web[g].back());
         }
         s.girder[g] = nd.web[g].front();
+        const int top = nd.web[g].back(), over = nd.slab[findIndex(slab_y_, web_y_[g])];
+        if (in_.solid_deck) {
+            // The web top and the edges of its top flange (a plate welded to
+            // it: the joint is a frame corner) bear on the slab's underside in
+            // uy, uz; the studs join the web top to it in ux (Section 3:
+            // "connected by these spring elements in the longitudinal
+            // direction and coupled in other directions").
+            m_.links.push_back({over, top, false, {false, true, true, false, false, false}});
+            for (int side = 0; side < 2; ++side) {
+                const double y = web_y_[g] + (side == 0 ? -0.5 : 0.5) * in_.top_flange_width_m;
+                const int edge = addNode(s.x_m, y, web_z_.back());
+                nd.top_flange_edges[g][side] = edge;
+                steel.push_back(edge);
+                m_.links.push_back({nd.slab[findIndex(slab_y_, y)], edge, false, {false, true, true, false, false, false}});
+            }
+            m_.springs.push_back({top, over, {k_stud, 0, 0, 0, 0, 0}});
+            s.stud_steel[g] = top;
+            s.stud_slab[g] = over;
+            continue;
+        }
         // The web top follows the slab over it in uy, uz, rx (the slab bears on
         // the top flange and the studs hold it against lifting and rolling);
         // the slip ux goes through the studs, to the slab's underside.
-        const int top = nd.web[g].back(), over = nd.slab[findIndex(slab_y_, web_y_[g])];
         m_.links.push_back({over, top, true, {false, true, true, true, false, false}});
         const int underside = addNode(s.x_m, web_y_[g], z_interface_);
         addRigid(over, underside);
@@ -251,8 +313,12 @@ void ViaductBuilder::addShellGirder(ViaductStation& s, Nodes& nd, double tributa
             m_.masses.push_back({node, in_.steel_added_kg_m * tributary / steel.size(), Eigen::Vector3d::Zero()});
     s.box = s.deck = steel;
     for (size_t i = 0; i < slab_y_.size(); ++i) {
-        if (std::abs(slab_y_[i]) <= in_.web_spacing_m + kSameCoordinate_m) s.box.push_back(nd.slab[i]);
-        s.deck.push_back(nd.slab[i]);
+        const bool over_box = std::abs(slab_y_[i]) <= in_.web_spacing_m + kSameCoordinate_m;
+        for (const std::vector<int>* line : {&nd.slab, &nd.slab_top, &nd.ballast_top, &nd.panel_top}) {
+            if (line->empty() || (*line)[i] < 0) continue;
+            if (over_box && line != &nd.ballast_top) s.box.push_back((*line)[i]);
+            s.deck.push_back((*line)[i]);
+        }
     }
     if (j == 0 || j == in_.elements_per_span) {
         // Over the bearings a plate closes each cell, one shell per web panel.
@@ -275,6 +341,20 @@ void ViaductBuilder::addShellGirder(ViaductStation& s, Nodes& nd, double tributa
     for (int g = 0; g < 2; ++g) {
         addBeam(nd.web[g].front(), nd.web[g + 1].back(), sec_frame_);
         addBeam(nd.web[g + 1].front(), nd.web[g].back(), sec_frame_);
+    }
+}
+
+// The slab's underside and top, the ballast's top over its width, the
+// panels' top at the slab's edges: the corners of the station's bricks.
+void ViaductBuilder::addSolidDeck(ViaductStation& s, Nodes& nd) {
+    const double half_slab = in_.slab_width_m / 2, eps = kSameCoordinate_m;
+    for (double y : slab_y_) {
+        nd.slab.push_back(addNode(s.x_m, y, z_interface_));
+        nd.slab_top.push_back(addNode(s.x_m, y, z_slab_top_));
+        nd.ballast_top.push_back(std::abs(y) <= in_.ballast_width_m / 2 + eps ? addNode(s.x_m, y, z_seat_) : -1);
+        nd.panel_top.push_back(std::abs(y) >= half_slab - in_.panel_width_m - eps
+                                   ? addNode(s.x_m, y, z_slab_top_ + in_.panel_height_m)
+                                   : -1);
     }
 }
 
@@ -301,15 +381,24 @@ void ViaductBuilder::addBeamGirder(ViaductStation& s, Nodes& nd, double tributar
 // Rails on pads over sleeper seats; a seat moves with the deck under it.
 void ViaductBuilder::addTrack(ViaductStation& s, const Nodes& nd, double tributary) {
     for (double y : v_.rail_y_m) {
-        const int seat = addNode(s.x_m, y, z_seat_);
         const int r = addNode(s.x_m, y, z_rail_);
-        addRigid(in_.shell ? nd.slab[findIndex(slab_y_, y)] : nd.steel, seat);
+        int seat;
+        if (in_.solid_deck) {  // the sleeper on the ballast's top
+            seat = nd.ballast_top[findIndex(slab_y_, y)];
+        } else {
+            seat = addNode(s.x_m, y, z_seat_);
+            addRigid(in_.shell ? nd.slab[findIndex(slab_y_, y)] : nd.steel, seat);
+        }
         // Half a sleeper per rail seat.
         m_.masses.push_back({seat, 0.5 * in_.sleeper_kg * tributary / in_.sleeper_spacing_m, Eigen::Vector3d::Zero()});
         const double kp = in_.pad_N_m * tributary / in_.sleeper_spacing_m;
         const double kl = in_.pad_lateral_N_m * tributary / in_.sleeper_spacing_m;
-        // The rail's roll is held by its fastenings: a rotational pad over the rail foot.
-        m_.springs.push_back({seat, r, {kl, kl, kp, kp * kRailFootWidth_m * kRailFootWidth_m / 4, 0, 0}});
+        // The rail's roll is held by its fastenings: a rotational pad over the
+        // rail foot. A solid's node has no rotation to hold it by: there the
+        // roll is held outright (the rail's torsion is a local mode far above the deck's).
+        const double roll = in_.solid_deck ? 0 : kp * kRailFootWidth_m * kRailFootWidth_m / 4;
+        m_.springs.push_back({seat, r, {kl, kl, kp, roll, 0, 0}});
+        if (in_.solid_deck) m_.supports.push_back({r, {false, false, false, true, false, false}});
         s.rails.push_back(r);
     }
 }
@@ -323,13 +412,29 @@ void ViaductBuilder::connectShellGirder(const Nodes& p, const Nodes& q) {
         for (size_t k = 0; k + 1 < web_z_.size(); ++k)
             m_.shells.push_back({{p.web[g][k], q.web[g][k], q.web[g][k + 1], p.web[g][k + 1]}, sec_web_});
         for (size_t k = 1; k + 1 < web_z_.size(); ++k) addBeam(p.web[g][k], q.web[g][k], sec_web_stiffener_);
-        addBeam(p.web[g].back(), q.web[g].back(), sec_top_flange_);
+        if (!in_.solid_deck) addBeam(p.web[g].back(), q.web[g].back(), sec_top_flange_);
     }
+    if (in_.solid_deck) return connectSolidDeck(p, q);
     for (size_t i = 0; i + 1 < slab_y_.size(); ++i)
         m_.shells.push_back({{p.slab[i], q.slab[i], q.slab[i + 1], p.slab[i + 1]}, sec_slab_});
     const double up = in_.slab_thickness_m / 2 + in_.panel_height_m / 2;
     addBeam(p.slab.front(), q.slab.front(), sec_panel_, {0, in_.panel_width_m / 2, up});
     addBeam(p.slab.back(), q.slab.back(), sec_panel_, {0, -in_.panel_width_m / 2, up});
+}
+
+// The slab and the panels as bricks, each top flange as two plates from the web to its edges.
+void ViaductBuilder::connectSolidDeck(const Nodes& p, const Nodes& q) {
+    for (size_t i = 0; i + 1 < slab_y_.size(); ++i) {
+        addBrick(p.slab, p.slab_top, q.slab, q.slab_top, i, mat_slab_);
+        if (p.panel_top[i] >= 0 && p.panel_top[i + 1] >= 0)
+            addBrick(p.slab_top, p.panel_top, q.slab_top, q.panel_top, i, mat_panel_);
+    }
+    for (int g = 0; g < 3; ++g) {
+        const int pt = p.web[g].back(), qt = q.web[g].back();
+        const std::array<int, 2>&pe = p.top_flange_edges[g], &qe = q.top_flange_edges[g];
+        m_.shells.push_back({{pe[0], qe[0], qt, pt}, sec_top_flange_plate_});
+        m_.shells.push_back({{pt, qt, qe[1], pe[1]}, sec_top_flange_plate_});
+    }
 }
 
 void ViaductBuilder::connectBeamGirder(const Nodes& p, const Nodes& q) {
@@ -343,7 +448,11 @@ void ViaductBuilder::connectBeamGirder(const Nodes& p, const Nodes& q) {
 
 // The ballast and the rails, within a span and on over the piers.
 void ViaductBuilder::connectOverPier(const ViaductStation& a, const Nodes& p, const ViaductStation& b, const Nodes& q) {
-    if (in_.shell) {
+    if (in_.solid_deck) {
+        for (size_t i = 0; i + 1 < slab_y_.size(); ++i)
+            if (p.ballast_top[i] >= 0 && p.ballast_top[i + 1] >= 0)
+                addBrick(p.slab_top, p.ballast_top, q.slab_top, q.ballast_top, i, mat_ballast_);
+    } else if (in_.shell) {
         const double up = in_.slab_thickness_m / 2 + in_.ballast_depth_m / 2;
         for (size_t i = 0; i < slab_y_.size(); ++i)
             if (sec_ballast_strip_[i] >= 0) addBeam(p.slab[i], q.slab[i], sec_ballast_strip_[i], {0, 0, up});
@@ -389,10 +498,18 @@ ViaductModel ViaductBuilder::build() {
             nodes_.push_back(nd);
         }
     // At the abutments the rails are held longitudinally (continuous welded
-    // rail), and in the beam model the ballast too (the study's Fig. 11).
+    // rail), and in the beam and solid-deck models the ballast too, its end
+    // faces (the study's Fig. 11).
+    const DofMask ux{true, false, false, false, false, false};
     for (size_t k : {size_t(0), v_.stations.size() - 1}) {
-        for (int r : v_.stations[k].rails) m_.supports.push_back({r, {true, false, false, false, false, false}});
-        if (!in_.shell) m_.supports.push_back({nodes_[k].slab_node, {true, false, false, false, false, false}});
+        for (int r : v_.stations[k].rails) m_.supports.push_back({r, ux});
+        if (!in_.shell) m_.supports.push_back({nodes_[k].slab_node, ux});
+        if (in_.solid_deck)
+            for (size_t i = 0; i < slab_y_.size(); ++i)
+                if (nodes_[k].ballast_top[i] >= 0) {
+                    m_.supports.push_back({nodes_[k].ballast_top[i], ux});
+                    m_.supports.push_back({nodes_[k].slab_top[i], ux});
+                }
     }
     calcViaductMasses(v_);
     return std::move(v_);

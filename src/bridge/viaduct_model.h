@@ -45,6 +45,7 @@ struct ViaductModel {
     std::vector<double> rail_y_m;
     std::vector<ViaductStation> stations;
     std::vector<double> span_mass_kg;  // per span, gap elements shared half and half
+    std::vector<double> node_mass_kg;  // each element's mass shared by its nodes (for reading shapes)
 };
 
 ViaductModel readViaductModel(const std::string& path);

@@ -22,7 +22,7 @@ ViaductInput ViaductReader::read() const {
     const toml::table root = parse();
     const std::string top = "the viaduct";
     checkKeys(root, {"type", "name", "spans", "first_span_number", "span_length_m", "pier_gap_m", "elements_per_span",
-                     "girder_model", "max_shell_width_m", "fixed_bearings", "steel", "cross_frames", "slab",
+                     "girder_model", "deck_model", "max_shell_width_m", "fixed_bearings", "steel", "cross_frames", "slab",
                      "studs", "ballast", "lateral_panels", "track"},
               top);
     if (require<std::string>(root, "type", top) != "composite-viaduct")
@@ -53,6 +53,11 @@ ViaductInput ViaductReader::read() const {
             fail(t.get(key), where + key + " applies to girder_model = \"" + (shell ? "shell" : "beam") + "\" only");
     };
     onlyFor(root, "max_shell_width_m", true, "");
+    onlyFor(root, "deck_model", true, "");
+    const std::string deck = get<std::string>(root, "deck_model", "plate", top);
+    if (deck != "plate" && deck != "solid")
+        fail(root.get("deck_model"), "deck_model must be \"plate\" (a shell slab) or \"solid\" (slab, ballast and panels as solids)");
+    in.solid_deck = deck == "solid";
     onlyFor(root, "cross_frames", true, "");
     in.max_shell_width_m = get<double>(root, "max_shell_width_m", 2.0, top);
     if (!(in.max_shell_width_m > 0)) fail(root.get("max_shell_width_m"), "max_shell_width_m must be positive");
