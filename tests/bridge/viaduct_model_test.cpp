@@ -231,6 +231,42 @@ TEST(ViaductModel, TheStudysSpanModelHasTable4sBendingAndFirstTorsion) {
     }
 }
 
+TEST(ViaductModel, TheStudysElementsMakeAConsistentSpan) {
+    // bridge/sesia/span2-solid.toml: shells, solids, beams, springs and
+    // masses in one span. Its mass bookkeeping (per node, from each element)
+    // against the assembled mass matrix (a rigid vertical translation's
+    // kinetic mass); the solve's residuals and M-orthonormality; the sensors
+    // under the viaduct's names; and its first bending against Table 4's
+    // 4.15 Hz (measured 4.069 Hz, -1.9%; the torsion families are not
+    // calibrated yet: docs/bridge.md).
+    const std::string file = test::getSourcePath("bridge/sesia/span2-solid.toml");
+    const ViaductModel v = readViaductModel(file);
+    ASSERT_EQ(v.spans, 1);
+    EXPECT_FALSE(v.fe.solids.empty());
+    EXPECT_NEAR(v.span_mass_kg[0] / 1380e3, 1, 0.01);
+    double nodes_total = 0;
+    for (double m : v.node_mass_kg) nodes_total += m;
+    EXPECT_NEAR(nodes_total / v.span_mass_kg[0], 1, 1e-12);
+    FeModel free = v.fe;
+    free.supports.clear();
+    const FeSystem all = assembleFeSystem(free);
+    Eigen::VectorXd uz = Eigen::VectorXd::Zero(v.fe.getDofCount());
+    for (int i = 2; i < uz.size(); i += 6) uz[i] = 1;
+    const Eigen::VectorXd q = solveLeastSquares(all.T, uz);
+    EXPECT_NEAR((all.T * q - uz).norm(), 0, 1e-9);
+    EXPECT_NEAR(q.dot(all.M * q) / v.span_mass_kg[0], 1, 1e-9);
+
+    const FeSystem sys = assembleFeSystem(v.fe);
+    ModeRequest r;
+    r.count = 4;
+    const ModalSolution sol = solveModes(sys.K, sys.M, r, file);
+    EXPECT_LT(calcMaxRelativeResidual(sys.K, sys.M, sol.omega2, sol.shapes), 1e-8);
+    EXPECT_LT(calcMaxOrthonormalityError(sys.M, sol.shapes), 1e-9);
+    const ViaductModeShape first = classifyViaductMode(v, sys, sol.shapes.col(0));
+    EXPECT_EQ(first.description, "vertical bending 1, span 2");
+    EXPECT_NEAR(std::sqrt(sol.omega2[0]) / kTwoPi / 4.15, 1, 0.03);
+}
+
 TEST(ViaductModel, BadDescriptionsNameTheLine) {
     std::ifstream in(kSesia);
     const std::string text{std::istreambuf_iterator<char>(in), {}};
@@ -250,6 +286,7 @@ TEST(ViaductModel, BadDescriptionsNameTheLine) {
     };
     expectError("fixed_bearings = \"paired\"", "girder_model = \"solid\"", "girder_model must be");
     expectError("fixed_bearings = \"paired\"", "max_shell_width_m = 1.0", "applies to girder_model = \"shell\" only");
+    expectError("fixed_bearings = \"paired\"", "deck_model = \"solid\"", "applies to girder_model = \"shell\" only");
     expectError("torsion_factor = 0.27", "torsion_factor = 1.5", "torsion_factor must lie in (0, 1]");
     expectError("web_thickness_m = 0.0101", "web_thickness_m = -0.0101", "web_thickness_m");
     expectError("width_m = 13.6", "width_m = 5.0", "must reach over the outer webs");
