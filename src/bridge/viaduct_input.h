@@ -26,6 +26,7 @@ struct ViaductInput {
     double bottom_flange_width_m = 0, bottom_flange_thickness_m = 0;
     double top_flange_width_m = 0, top_flange_thickness_m = 0, steel_added_kg_m = 0;
     double stiffener_width_m = 0, stiffener_thickness_m = 0, torsion_factor = 1;
+    int web_stiffeners = 0, flange_stiffeners_per_cell = 0;  // longitudinal flats, evenly spaced
     double cross_frame_spacing_m = 0, cross_frame_area_m2 = 0, end_diaphragm_thickness_m = 0;
     double slab_width_m = 0, slab_thickness_m = 0;
     double stud_N_m = 0, studs_per_m = 0;

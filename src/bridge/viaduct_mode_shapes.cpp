@@ -13,18 +13,21 @@ ViaductModeShape classifyViaductMode(const ViaductModel& v, const FeSystem& sys,
                                      const Eigen::VectorXd& shape) {
     const Eigen::VectorXd u = sys.T * shape;
     // The rigid-section motion (w, theta, v) that best fits, by least
-    // squares, the uy, uz of a set of nodes of a station, v read at the
-    // deck's centre of mass: so that w^2, (r theta)^2 and v^2, r the radius of
-    // gyration, compare the kinetic energies of the three motions.
-    // With weights (the nodes' masses), the fit's residual is the kinetic
-    // energy of the section's deformation, up to the factor w^2 / 2.
+    // squares, the uy, uz of a set of nodes of a station, v read on the box's
+    // axis (mid-height of its closed cells, about which a box twists): a
+    // twist about the box is torsion and the box's sway lateral, whether the
+    // deck's mass above it rocks about the bearings or about its centre of
+    // mass; theta weighed by the deck's radius of gyration r, so that w^2,
+    // (r theta)^2 and v^2 compare like kinetic energies. With weights (the
+    // nodes' masses), the fit's residual is the kinetic energy of the
+    // section's deformation, up to the factor omega^2 / 2.
     auto fitRigidSection = [&](const std::vector<int>& nodes, bool weighted, double* residual) {
         Eigen::MatrixXd A(2 * nodes.size(), 3);
         Eigen::VectorXd b(2 * nodes.size());
         for (size_t i = 0; i < nodes.size(); ++i) {
             const Eigen::Vector3d& x = v.fe.nodes_m[nodes[i]];
             const double w = weighted ? std::sqrt(v.node_mass_kg[nodes[i]]) : 1;
-            A.row(2 * i) << 0, w * (v.mass_centre_z_m - x.z()), w;
+            A.row(2 * i) << 0, w * (v.box_axis_z_m - x.z()), w;
             A.row(2 * i + 1) << w, w * x.y(), 0;
             b[2 * i] = w * u[6 * nodes[i] + 1];
             b[2 * i + 1] = w * u[6 * nodes[i] + 2];
@@ -63,28 +66,26 @@ ViaductModeShape classifyViaductMode(const ViaductModel& v, const FeSystem& sys,
     // (plates of the box or the slab, cross-section distortion).
     r.kind = deformation > 0.5 * total ? "local" : kKinds[k];
 
-    // Order: half-waves of that motion in the span that moves most.
+    // Order: the simply supported shape sin(n pi xi) that motion projects on
+    // most, in the span that moves most (counting its sign changes would
+    // count the wiggles a plate mode adds near a bearing).
     int top = 0;
     for (int sp = 1; sp < v.spans; ++sp)
         if (span_energy[sp] > span_energy[top]) top = sp;
-    double peak = 0;
-    for (const Eigen::Vector3d& m : motion[top]) peak = std::max(peak, std::abs(m[k]));
-    int sign = 0;
-    r.order = 1;
-    for (const Eigen::Vector3d& m : motion[top]) {
-        if (std::abs(m[k]) < 0.05 * peak) continue;
-        const int s = m[k] > 0 ? 1 : -1;
-        if (sign != 0 && s != sign) ++r.order;
-        sign = s;
-    }
+    const int stations = motion[top].size();
+    auto project = [&](int sp, int n) {
+        double a = 0;
+        for (int j = 0; j < stations; ++j) a += motion[sp][j][k] * std::sin(n * kPi * j / (stations - 1));
+        return a;
+    };
+    double best = -1;
+    for (int n = 1; n <= (stations - 1) / 2; ++n)
+        if (std::abs(project(top, n)) > best) best = std::abs(project(top, n)), r.order = n;
     // Span amplitudes: projection on sin(order pi xi), the simply supported shape.
     double largest = 0;
     for (int sp = 0; sp < v.spans; ++sp) {
-        const int n = motion[sp].size();
-        double a = 0;
-        for (int j = 0; j < n; ++j) a += motion[sp][j][k] * std::sin(r.order * kPi * j / (n - 1));
-        r.span_amplitude.push_back(a);
-        largest = std::max(largest, std::abs(a));
+        r.span_amplitude.push_back(project(sp, r.order));
+        largest = std::max(largest, std::abs(r.span_amplitude.back()));
     }
     std::ostringstream d;
     d << r.kind << " " << r.order;

@@ -143,6 +143,7 @@ private:
     int sec_panel_ = -1, sec_rail_ = -1;
     // shell
     std::vector<double> flange_y_, slab_y_, web_z_;  // mesh lines
+    std::vector<double> flange_stiffener_y_, web_stiffener_z_;  // on some of them
     int sec_flange_ = -1, sec_web_ = -1, sec_diaphragm_ = -1, sec_slab_ = -1, sec_top_flange_ = -1;
     int sec_web_stiffener_ = -1, sec_flange_stiffener_ = -1, sec_frame_ = -1;
     std::vector<int> sec_ballast_strip_;  // per slab node, -1 off the ballast
@@ -175,6 +176,8 @@ ViaductBuilder::ViaductBuilder(ViaductInput input, const std::string& source) : 
     z_interface_ = z_bottom + in.web_height_m + in.top_flange_thickness_m;
     z_slab_ = z_interface_ + in.slab_thickness_m / 2;
     z_slab_top_ = z_interface_ + in.slab_thickness_m;
+    const double z_bottom_mid = in.shell ? 0 : in.bottom_flange_thickness_m / 2;
+    v_.box_axis_z_m = (z_bottom_mid + z_slab_) / 2;  // between the bottom flange's and the slab's mid-planes
     z_seat_ = z_interface_ + in.slab_thickness_m + in.ballast_depth_m;
     z_rail_ = z_seat_ + in.rail_height_m / 2;
     sec_panel_ = addRectangle("lateral panel", in.panel, in.panel_width_m, in.panel_height_m);
@@ -187,8 +190,17 @@ ViaductBuilder::ViaductBuilder(ViaductInput input, const std::string& source) : 
 
 void ViaductBuilder::makeShellSections() {
     const double sw = in_.web_spacing_m, h = in_.max_shell_width_m;
-    flange_y_ = calcMeshLine({-sw, 0, sw}, h);
-    web_z_ = calcMeshLine({0, z_interface_ - in_.top_flange_thickness_m / 2}, h);
+    // The stiffeners' lines first, evenly spaced over each web's height and
+    // each cell's width; the mesh lines are split further where too wide.
+    const double web_top = z_interface_ - in_.top_flange_thickness_m / 2;
+    std::vector<double> web_points{0, web_top}, flange_points{-sw, 0, sw};
+    for (int k = 1; k <= in_.web_stiffeners; ++k) web_stiffener_z_.push_back(web_top * k / (in_.web_stiffeners + 1));
+    for (int k = 1; k <= in_.flange_stiffeners_per_cell; ++k)
+        for (double side : {-1.0, 1.0}) flange_stiffener_y_.push_back(side * sw * k / (in_.flange_stiffeners_per_cell + 1));
+    web_points.insert(web_points.end(), web_stiffener_z_.begin(), web_stiffener_z_.end());
+    flange_points.insert(flange_points.end(), flange_stiffener_y_.begin(), flange_stiffener_y_.end());
+    flange_y_ = calcMeshLine(flange_points, h);
+    web_z_ = calcMeshLine(web_points, h);
     const double half_slab = in_.slab_width_m / 2;
     std::vector<double> slab_points{-half_slab, -sw, 0, sw, half_slab};
     slab_points.insert(slab_points.end(), v_.rail_y_m.begin(), v_.rail_y_m.end());
@@ -406,12 +418,13 @@ void ViaductBuilder::addTrack(ViaductStation& s, const Nodes& nd, double tributa
 void ViaductBuilder::connectShellGirder(const Nodes& p, const Nodes& q) {
     for (size_t i = 0; i + 1 < flange_y_.size(); ++i) {
         m_.shells.push_back({{p.flange[i], q.flange[i], q.flange[i + 1], p.flange[i + 1]}, sec_flange_});
-        if (findIndex(web_y_, flange_y_[i]) < 0) addBeam(p.flange[i], q.flange[i], sec_flange_stiffener_);
+        if (findIndex(flange_stiffener_y_, flange_y_[i]) >= 0) addBeam(p.flange[i], q.flange[i], sec_flange_stiffener_);
     }
     for (int g = 0; g < 3; ++g) {
         for (size_t k = 0; k + 1 < web_z_.size(); ++k)
             m_.shells.push_back({{p.web[g][k], q.web[g][k], q.web[g][k + 1], p.web[g][k + 1]}, sec_web_});
-        for (size_t k = 1; k + 1 < web_z_.size(); ++k) addBeam(p.web[g][k], q.web[g][k], sec_web_stiffener_);
+        for (size_t k = 1; k + 1 < web_z_.size(); ++k)
+            if (findIndex(web_stiffener_z_, web_z_[k]) >= 0) addBeam(p.web[g][k], q.web[g][k], sec_web_stiffener_);
         if (!in_.solid_deck) addBeam(p.web[g].back(), q.web[g].back(), sec_top_flange_);
     }
     if (in_.solid_deck) return connectSolidDeck(p, q);

@@ -40,6 +40,7 @@ struct ViaductModel {
     // The deck section's centre of mass above the bottom flange's mid-plane,
     // and its radius of gyration about the x axis through it.
     double mass_centre_z_m = 0, radius_of_gyration_m = 0;
+    double box_axis_z_m = 0;  // mid-height of the box's closed cells, above the same origin
     double stud_stiffness_N_m = 0;  // one stud
     double strain_gauge_m = 1.0;    // SOFO gauge length
     std::vector<double> rail_y_m;

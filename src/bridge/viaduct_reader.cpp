@@ -72,7 +72,8 @@ ViaductInput ViaductReader::read() const {
     checkKeys(st, {"E_Pa", "poisson", "density_kg_m3", "web_height_m", "web_thickness_m",
                    "web_spacing_m", "bottom_flange_width_m", "bottom_flange_thickness_m",
                    "top_flange_width_m", "top_flange_thickness_m", "stiffener_width_m",
-                   "stiffener_thickness_m", "added_mass_kg_m", "torsion_factor"},
+                   "stiffener_thickness_m", "web_stiffeners", "flange_stiffeners_per_cell",
+                   "added_mass_kg_m", "torsion_factor"},
               "[steel]");
     in.steel = readMaterial(*this, st, "[steel]");
     in.web_height_m = requirePositive(st, "web_height_m", "[steel]");
@@ -86,10 +87,19 @@ ViaductInput ViaductReader::read() const {
     in.top_flange_thickness_m = requirePositive(st, "top_flange_thickness_m", "[steel]");
     onlyFor(st, "stiffener_width_m", true, "[steel].");
     onlyFor(st, "stiffener_thickness_m", true, "[steel].");
+    onlyFor(st, "web_stiffeners", true, "[steel].");
+    onlyFor(st, "flange_stiffeners_per_cell", true, "[steel].");
     onlyFor(st, "torsion_factor", false, "[steel].");
     if (in.shell) {
         in.stiffener_width_m = requirePositive(st, "stiffener_width_m", "[steel]");
         in.stiffener_thickness_m = requirePositive(st, "stiffener_thickness_m", "[steel]");
+        // Counts of their own, so that refining the mesh does not add stiffeners.
+        for (auto [key, count] : {std::pair{"web_stiffeners", &in.web_stiffeners},
+                                  std::pair{"flange_stiffeners_per_cell", &in.flange_stiffeners_per_cell}}) {
+            const int64_t n = require<int64_t>(st, key, "[steel]");
+            if (n < 0 || n > 20) fail(st.get(key), std::string("[steel].") + key + " must lie in 0-20");
+            *count = static_cast<int>(n);
+        }
     }
     // A beam has no cross-section distortion, shear lag or stud flexibility
     // in torsion: an effective factor on Bredt's constant stands for them.
