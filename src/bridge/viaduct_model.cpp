@@ -144,6 +144,7 @@ private:
     // shell
     std::vector<double> flange_y_, slab_y_, web_z_;  // mesh lines
     std::vector<double> flange_stiffener_y_, web_stiffener_z_;  // on some of them
+    Eigen::Vector3d flange_stiffener_offset_ = Eigen::Vector3d::Zero();
     int sec_flange_ = -1, sec_web_ = -1, sec_diaphragm_ = -1, sec_slab_ = -1, sec_top_flange_ = -1;
     int sec_web_stiffener_ = -1, sec_flange_stiffener_ = -1, sec_frame_ = -1;
     std::vector<int> sec_ballast_strip_;  // per slab node, -1 off the ballast
@@ -217,10 +218,13 @@ void ViaductBuilder::makeShellSections() {
                                   in_.bottom_flange_thickness_m * in_.bottom_flange_width_m / (2 * sw));
     sec_web_ = addShellSection("web", in_.steel, in_.web_thickness_m);
     sec_diaphragm_ = addShellSection("end diaphragm", in_.steel, in_.end_diaphragm_thickness_m);
-    // Stiffeners: flats standing out of the web or the bottom flange, centred
-    // on it (on a web, a flat on each side, half as wide).
+    // Stiffeners: flats standing out of the web, a flat on each side, half as
+    // wide (centred on it); on the bottom flange, one flat standing on it
+    // inside the cell (on an offset: the flange's panels between the webs
+    // lean on the flats' bending about the flange's plane).
     sec_web_stiffener_ = addRectangle("web stiffener", in_.steel, in_.stiffener_width_m, in_.stiffener_thickness_m);
     sec_flange_stiffener_ = addRectangle("flange stiffener", in_.steel, in_.stiffener_thickness_m, in_.stiffener_width_m);
+    flange_stiffener_offset_ = {0, 0, (in_.bottom_flange_thickness_m + in_.stiffener_width_m) / 2};
     // Cross-frame diagonals are bars: axial stiffness, in effect (J = Iy + Iz).
     const double A = in_.cross_frame_area_m2;
     sec_frame_ = addBeamSection("cross-frame diagonal", in_.steel, A, A * kBarGyrationRadius2_m2,
@@ -349,7 +353,8 @@ void ViaductBuilder::addShellGirder(ViaductStation& s, Nodes& nd, double tributa
             addBeam(nd.web[g][k], nd.web[g][k + 1], sec_web_stiffener_);
             m_.beams.back().up = Eigen::Vector3d::UnitX();
         }
-    for (size_t i = 0; i + 1 < flange_y_.size(); ++i) addBeam(nd.flange[i], nd.flange[i + 1], sec_flange_stiffener_);
+    for (size_t i = 0; i + 1 < flange_y_.size(); ++i)
+        addBeam(nd.flange[i], nd.flange[i + 1], sec_flange_stiffener_, flange_stiffener_offset_);
     for (int g = 0; g < 2; ++g) {
         addBeam(nd.web[g].front(), nd.web[g + 1].back(), sec_frame_);
         addBeam(nd.web[g + 1].front(), nd.web[g].back(), sec_frame_);
@@ -418,7 +423,8 @@ void ViaductBuilder::addTrack(ViaductStation& s, const Nodes& nd, double tributa
 void ViaductBuilder::connectShellGirder(const Nodes& p, const Nodes& q) {
     for (size_t i = 0; i + 1 < flange_y_.size(); ++i) {
         m_.shells.push_back({{p.flange[i], q.flange[i], q.flange[i + 1], p.flange[i + 1]}, sec_flange_});
-        if (findIndex(flange_stiffener_y_, flange_y_[i]) >= 0) addBeam(p.flange[i], q.flange[i], sec_flange_stiffener_);
+        if (findIndex(flange_stiffener_y_, flange_y_[i]) >= 0)
+            addBeam(p.flange[i], q.flange[i], sec_flange_stiffener_, flange_stiffener_offset_);
     }
     for (int g = 0; g < 3; ++g) {
         for (size_t k = 0; k + 1 < web_z_.size(); ++k)
