@@ -287,6 +287,7 @@ TEST(ViaductModel, BadDescriptionsNameTheLine) {
     expectError("fixed_bearings = \"paired\"", "girder_model = \"solid\"", "girder_model must be");
     expectError("fixed_bearings = \"paired\"", "max_shell_width_m = 1.0", "applies to girder_model = \"shell\" only");
     expectError("fixed_bearings = \"paired\"", "deck_model = \"solid\"", "applies to girder_model = \"shell\" only");
+    expectError("torsion_factor = 0.27", "web_stiffeners = 2", "applies to girder_model = \"shell\" only");
     expectError("torsion_factor = 0.27", "torsion_factor = 1.5", "torsion_factor must lie in (0, 1]");
     expectError("web_thickness_m = 0.0101", "web_thickness_m = -0.0101", "web_thickness_m");
     expectError("width_m = 13.6", "width_m = 5.0", "must reach over the outer webs");
