@@ -237,7 +237,7 @@ TEST(ViaductModel, TheStudysElementsMakeAConsistentSpan) {
     // against the assembled mass matrix (a rigid vertical translation's
     // kinetic mass); the solve's residuals and M-orthonormality; the sensors
     // under the viaduct's names; and its first bending against Table 4's
-    // 4.15 Hz (measured 4.069 Hz, -1.9%; the torsion families are not
+    // 4.15 Hz (measured 4.187 Hz, +0.9%; the first torsion is not
     // calibrated yet: docs/bridge.md).
     const std::string file = test::getSourcePath("bridge/sesia/span2-solid.toml");
     const ViaductModel v = readViaductModel(file);
