@@ -58,7 +58,7 @@ trainbridge_test(bridge_tests
   bridge/viaduct_table1_test.cpp
   bridge/bridge_file_test.cpp
   SLOW ViaductModeShapes.SymmetryIsMirrorImageAboutThePiers ViaductModel.MassPerSpanIsTheStudys
-    ViaductModel.TheStudysElementsMakeAConsistentSpan
+    ViaductModel.TheStudysElementsMakeAConsistentSpan ViaductModel.ASolidBallastRunsOnOverThePiers
     BridgeLoader.ViaductModesAreCachedAndRebuiltWhenTheModelChanges
     ViaductModel.ShellModelModesAreAccurateAndItsFirstBendingIsTheDocumentedOne
     SolidElement.BlockOnRollersConvergesToExactElasticity

@@ -267,6 +267,52 @@ TEST(ViaductModel, TheStudysElementsMakeAConsistentSpan) {
     EXPECT_NEAR(std::sqrt(sol.omega2[0]) / kTwoPi / 4.15, 1, 0.03);
 }
 
+TEST(ViaductModel, ASolidBallastRunsOnOverThePiers) {
+    // The seven-span model with solid decks (sesia-solid.toml), cut to two
+    // coarse spans: each span's mass is the other's (the gap's bricks shared
+    // half and half), the bookkeeping is the assembled mass matrix's, and
+    // the first bending comes as two patterns, in phase and against each
+    // other, that the ballast over the pier tells apart (it strains in one).
+    std::ifstream in(test::getSourcePath("bridge/sesia/sesia-solid.toml"));
+    std::string text{std::istreambuf_iterator<char>(in), {}};
+    for (const auto& [from, to] : {std::pair{"spans = 7", "spans = 2"},
+                                   std::pair{"elements_per_span = 24", "elements_per_span = 8"},
+                                   std::pair{"max_shell_width_m = 2.0", "max_shell_width_m = 3.0"}}) {
+        const size_t at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        text.replace(at, std::string(from).size(), to);
+    }
+    const std::string path = test::getTestDir() + "/two_solid_spans.toml";
+    std::ofstream(path) << text;
+    const ViaductModel v = readViaductModel(path);
+    ASSERT_EQ(v.spans, 2);
+    EXPECT_NEAR(v.span_mass_kg[0] / v.span_mass_kg[1], 1, 1e-9);
+    FeModel free = v.fe;
+    free.supports.clear();
+    const FeSystem all = assembleFeSystem(free);
+    Eigen::VectorXd uz = Eigen::VectorXd::Zero(v.fe.getDofCount());
+    for (int i = 2; i < uz.size(); i += 6) uz[i] = 1;
+    const Eigen::VectorXd q = solveLeastSquares(all.T, uz);
+    EXPECT_NEAR(q.dot(all.M * q) / (v.span_mass_kg[0] + v.span_mass_kg[1]), 1, 1e-9);
+
+    const FeSystem sys = assembleFeSystem(v.fe);
+    ModeRequest r;
+    r.count = 6;
+    const ModalSolution sol = solveModes(sys.K, sys.M, r, path);
+    EXPECT_LT(calcMaxRelativeResidual(sys.K, sys.M, sol.omega2, sol.shapes), 1e-8);
+    std::vector<double> phases, hz;
+    for (int i = 0; i < sol.omega2.size(); ++i) {
+        const ViaductModeShape m = classifyViaductMode(v, sys, sol.shapes.col(i));
+        if (m.kind == "vertical bending" && m.order == 1) {
+            phases.push_back(calcSpans123Phase(m));
+            hz.push_back(std::sqrt(sol.omega2[i]) / kTwoPi);
+        }
+    }
+    ASSERT_EQ(phases.size(), 2u);
+    EXPECT_LT(phases[0] * phases[1], -0.8);  // one in phase, one against
+    EXPECT_GT(std::abs(hz[1] / hz[0] - 1), 0.02) << hz[0] << " " << hz[1];
+}
+
 TEST(ViaductModel, BadDescriptionsNameTheLine) {
     std::ifstream in(kSesia);
     const std::string text{std::istreambuf_iterator<char>(in), {}};
