@@ -450,7 +450,8 @@ void ViaductBuilder::connectSolidDeck(const Nodes& p, const Nodes& q) {
     }
     for (int g = 0; g < 3; ++g) {
         const int pt = p.web[g].back(), qt = q.web[g].back();
-        const std::array<int, 2>&pe = p.top_flange_edges[g], &qe = q.top_flange_edges[g];
+        const std::array<int, 2>& pe = p.top_flange_edges[g];
+        const std::array<int, 2>& qe = q.top_flange_edges[g];
         m_.shells.push_back({{pe[0], qe[0], qt, pt}, sec_top_flange_plate_});
         m_.shells.push_back({{pt, qt, qe[1], pe[1]}, sec_top_flange_plate_});
     }
@@ -517,8 +518,10 @@ ViaductModel ViaductBuilder::build() {
             nodes_.push_back(nd);
         }
     // At the abutments the rails are held longitudinally (continuous welded
-    // rail), and in the beam and solid-deck models the ballast too, its end
-    // faces (the study's Fig. 11).
+    // rail), and in the beam and solid-deck models the ballast too (the
+    // study's Fig. 11): in the solid deck its end faces node by node, the
+    // slab's top edge under them with them (that edge carries the ballast's
+    // bottom: docs/bridge.md measures what the hold does to the first bending).
     const DofMask ux{true, false, false, false, false, false};
     for (size_t k : {size_t(0), v_.stations.size() - 1}) {
         for (int r : v_.stations[k].rails) m_.supports.push_back({r, ux});

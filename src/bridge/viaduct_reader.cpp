@@ -142,6 +142,12 @@ ViaductInput ViaductReader::read() const {
     in.panel = readMaterial(*this, lp, "[lateral_panels]");
     in.panel_width_m = requirePositive(lp, "width_m", "[lateral_panels]");
     in.panel_height_m = requirePositive(lp, "height_m", "[lateral_panels]");
+    // Solid bricks may not overlap: the ballast between the panels, the top
+    // flanges under the slab.
+    if (in.solid_deck && in.ballast_width_m / 2 > in.slab_width_m / 2 - in.panel_width_m)
+        fail(ba.get("width_m"), "[ballast].width_m must leave room for the lateral panels at the slab's edges (deck_model = \"solid\")");
+    if (in.solid_deck && in.web_spacing_m + in.top_flange_width_m / 2 > in.slab_width_m / 2)
+        fail(st.get("top_flange_width_m"), "[steel]: the outer top flanges must lie under the slab (deck_model = \"solid\")");
 
     const toml::table& tr = table(root, "track");
     checkKeys(tr, {"track_centres_y_m", "rail_spacing_m", "rail_E_Pa", "rail_poisson",

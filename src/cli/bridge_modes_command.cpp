@@ -155,8 +155,9 @@ void runBridgeModes(const Options& o) {
             {{"frequency_hz", f[i]}, {"damping_ratio", kDefaultDampingRatio},
              {"description", shapes[i].description}});
     // Table 1's two patterns need neighbouring spans; one span alone is Table 4's model.
-    if (v.spans > 1) j["paper_table1"] = makeTable1Json(findTable1Families(shapes), f);
-    if (v.spans == 1) j["paper_table4"] = makeTable4Json(findTable1Families(shapes), f);
+    const std::vector<Table1Family> families = findTable1Families(shapes);
+    if (v.spans > 1) j["paper_table1"] = makeTable1Json(families, f);
+    if (v.spans == 1) j["paper_table4"] = makeTable4Json(families, f);
     if (!o.output.empty()) {
         std::vector<std::string> descriptions;
         for (const ViaductModeShape& s : shapes) descriptions.push_back(s.description);
@@ -178,7 +179,7 @@ void runBridgeModes(const Options& o) {
         std::printf("%4d %9.4f  %s\n", i + 1, f[i], shapes[i].description.c_str());
     if (v.spans == 1) {
         std::printf("\nTable 4 (the study's calculated column: 4.15, 9.01, 10.27, 14.56 Hz):\n");
-        for (const Table1Family& family : findTable1Families(shapes))
+        for (const Table1Family& family : families)
             if (family.symmetric_mode < 0)
                 std::printf("  %-26s none in the computed range\n", family.key.c_str());
             else

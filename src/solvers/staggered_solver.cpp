@@ -208,10 +208,10 @@ private:
     void relax(const Eigen::VectorXd& next) {
         residual_.swap(previous_residual_);
         residual_ = next - qddot_;
-        if (!first_pass_) {  // the factor from r_k - r_(k-1), expanded in dot products (no temporary)
-            const double rr = residual_.squaredNorm(), rp = residual_.dot(previous_residual_);
-            const double pp = previous_residual_.squaredNorm(), c2 = rr - 2 * rp + pp;
-            if (c2 > 0) relaxation_ *= -(rp - pp) / c2;
+        if (!first_pass_) {
+            residual_change_ = residual_ - previous_residual_;  // sized once: no allocation after the first step
+            const double c2 = residual_change_.squaredNorm();
+            if (c2 > 0) relaxation_ *= -previous_residual_.dot(residual_change_) / c2;
         }
         first_pass_ = false;
         qddot_ += relaxation_ * residual_;
@@ -230,7 +230,7 @@ private:
     std::vector<WheelRailMotion> motion_;
     std::vector<Eigen::VectorXd> rail_u_, rail_v_, rail_a_, forces_;  // per vehicle, two rows per wheel
     Eigen::VectorXd modal_force_, qddot_;
-    Eigen::VectorXd residual_, previous_residual_;  // of the last two passes: Aitken's factor
+    Eigen::VectorXd residual_, previous_residual_, residual_change_;  // of the last two passes: Aitken's factor
     double relaxation_ = 1;
     bool first_pass_ = true;
 };

@@ -204,6 +204,8 @@ TEST(SolidElement, CantileverWithOneElementThroughTheDepthDoesNotLock) {
     for (const auto& [slenderness, elements] : {std::pair{10, 10}, std::pair{100, 20}}) {
         const double L = slenderness * h;
         const double ratio = calcCantileverTip(L, h, elements, P) / calcTimoshenkoTip(L, h, P);
+        // Measured 0.42% (L/h = 10) and 0.07% (100); a locking element is off
+        // by a third or more (a plain trilinear one: 0.65 and 0.093 of it).
         EXPECT_NEAR(ratio, 1, 0.01) << "L/h = " << slenderness;
     }
 }
@@ -217,7 +219,7 @@ TEST(SolidElement, ThinCantileverVibratesAsEulerBernoulli) {
     EXPECT_LT(modes.orthonormality_error, 1e-8);
     const double exact = 1.875104068711961 * 1.875104068711961 / kTwoPi *
                          std::sqrt(s.E_Pa * h * h / 12 / s.density_kg_m3) / (L * L);
-    EXPECT_NEAR(modes.hz[0] / exact, 1, 2e-3);
+    EXPECT_NEAR(modes.hz[0] / exact, 1, 2e-3);  // measured 3.6e-4: shear and rotary inertia at L/h = 100
 }
 
 TEST(SolidElement, CantileverOnADistortedMesh) {
@@ -273,6 +275,8 @@ TEST(SolidElement, BlockOnRollersConvergesToExactElasticity) {
             const double error = std::abs(modes.hz[i] / exact[i] - 1);
             if (coarser > 0) {  // as h^2
                 const double order = std::pow(double(refine) / coarser, 2);
+                // The measured ratios, 0.89-1.29 at the first refinement and
+                // 1.00-1.01 at the second, are not yet asymptotic at the first.
                 EXPECT_NEAR(previous[i] / error / order, 1, 0.35)
                     << "mode " << i << " refine " << refine;
             }
@@ -316,7 +320,8 @@ TEST(SolidElement, ThinPlateOfOneSolidThroughTheThicknessConvergesToKirchhoff) {
     // on the edges' top and bottom nodes). The trilinear rotation's xy term
     // has no counterpart in dw/dx: a transverse shear that stiffens a plate
     // in twist, the more the wider the elements are than thick: 19% at 12.5
-    // thicknesses, 1.5% at 6.25, 0.15% at 3.1 (a tenth at each halving).
+    // thicknesses, 1.5% at 6.25, 0.15% at 3.1 (a tenth at each halving;
+    // asserted: at least fourfold, the rate of a second-order error).
     const double a = 1.0, t = 0.01;
     const SolidMaterial s = makeSteel();
     const double D = s.E_Pa * t * t * t / (12 * (1 - s.poisson * s.poisson));

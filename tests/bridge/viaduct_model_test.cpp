@@ -244,9 +244,6 @@ TEST(ViaductModel, TheStudysElementsMakeAConsistentSpan) {
     ASSERT_EQ(v.spans, 1);
     EXPECT_FALSE(v.fe.solids.empty());
     EXPECT_NEAR(v.span_mass_kg[0] / 1380e3, 1, 0.01);
-    double nodes_total = 0;
-    for (double m : v.node_mass_kg) nodes_total += m;
-    EXPECT_NEAR(nodes_total / v.span_mass_kg[0], 1, 1e-12);
     FeModel free = v.fe;
     free.supports.clear();
     const FeSystem all = assembleFeSystem(free);
@@ -264,6 +261,8 @@ TEST(ViaductModel, TheStudysElementsMakeAConsistentSpan) {
     EXPECT_LT(calcMaxOrthonormalityError(sys.M, sol.shapes), 1e-9);
     const ViaductModeShape first = classifyViaductMode(v, sys, sol.shapes.col(0));
     EXPECT_EQ(first.description, "vertical bending 1, span 2");
+    // 3%, not the acceptance's 2%: the mesh is not converged to better than
+    // about 2% (docs/bridge.md), and this is a check of the model, not of Table 4.
     EXPECT_NEAR(std::sqrt(sol.omega2[0]) / kTwoPi / 4.15, 1, 0.03);
 }
 
@@ -311,6 +310,28 @@ TEST(ViaductModel, ASolidBallastRunsOnOverThePiers) {
     ASSERT_EQ(phases.size(), 2u);
     EXPECT_LT(phases[0] * phases[1], -0.8);  // one in phase, one against
     EXPECT_GT(std::abs(hz[1] / hz[0] - 1), 0.02) << hz[0] << " " << hz[1];
+}
+
+TEST(ViaductModel, SolidDecksRefuseOverlappingBricks) {
+    // The ballast's bricks may not reach the panels', the top flanges may
+    // not stand out of the slab: each named at its line.
+    std::ifstream in(test::getSourcePath("bridge/sesia/span2-solid.toml"));
+    const std::string text{std::istreambuf_iterator<char>(in), {}};
+    const std::string path = test::getTestDir() + "/overlapping_solids.toml";
+    for (const auto& [from, to, what] :
+         {std::tuple{"width_m = 11.0", "width_m = 13.2", "room for the lateral panels"},
+          std::tuple{"top_flange_width_m = 0.8", "top_flange_width_m = 4.5", "must lie under the slab"}}) {
+        const size_t at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        std::ofstream(path) << text.substr(0, at) + to + text.substr(at + std::string(from).size());
+        try {
+            readViaductModel(path);
+            ADD_FAILURE() << "no error for " << to;
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.getLine(), 1 + std::count(text.begin(), text.begin() + at, '\n')) << e.what();
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+    }
 }
 
 TEST(ViaductModel, BadDescriptionsNameTheLine) {

@@ -132,7 +132,7 @@ TEST(Cli, BridgeModesJsonOfTheStudysSpanModelHasTable4) {
     for (const auto& [key, hz] : {std::pair{"first_vertical_bending_hz", 4.15}, std::pair{"first_torsion_hz", 9.01},
                                   std::pair{"second_vertical_bending_hz", 10.27}})
         EXPECT_NEAR(t[key].get<double>() / hz, 1, 0.02) << key;
-    EXPECT_TRUE(t.contains("second_torsion_hz"));
+    EXPECT_TRUE(t["second_torsion_hz"].is_number());  // a beam's, 17.8 Hz: not Table 4's (docs/bridge.md)
     EXPECT_EQ(j["modes"][0]["description"], "vertical bending 1, span 2");
 }
 

@@ -1,6 +1,6 @@
 // The seven-span viaduct end to end (ETR500Y at 288 km/h over the Sesia
-// viaduct as measured, 300 modes: bridge/sesia/viaduct-etr500y-288kmh.toml) against a reference computed here from the same modal bridge
-// without any dynamics (the quasi-static deflection under the axle loads),
+// viaduct as measured, 300 modes: bridge/sesia/viaduct-etr500y-288kmh.toml)
+// against a reference computed here from the same modal bridge without any dynamics (the quasi-static deflection under the axle loads),
 // and the three solvers against each other on it (the study's Sections 4.3
 // and 5: interaction effects are small on this stiff bridge).
 #include "bridge/bridge_loader.h"

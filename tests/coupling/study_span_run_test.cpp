@@ -88,7 +88,7 @@ TEST_F(StudySpanJob, MovingLoadMissesOnlyTheInteraction) {
     const nlohmann::json& sd = j["spectral_difference"];
     const double f = sd["moving-load_vs_monolithic"]["peak_frequency_hz"].get<double>();
     RecordProperty("moving-load_vs_monolithic peak_frequency_hz", std::to_string(f));
-    EXPECT_NEAR(f, 4.15, 0.5);
+    EXPECT_NEAR(f, 4.15, 0.5);  // three bins of the difference's spectrum (1 / 5.7 s = 0.17 Hz) about the first bending
     EXPECT_LT(sd["staggered_vs_monolithic"]["rms_ratio"].get<double>(),
               0.3 * sd["moving-load_vs_monolithic"]["rms_ratio"].get<double>());
 }
