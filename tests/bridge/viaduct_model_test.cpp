@@ -41,6 +41,22 @@ Eigen::VectorXd solveLeastSquares(const Eigen::SparseMatrix<double>& T, const Ei
     return ldlt.solve(T.transpose() * u);
 }
 
+// The kinetic mass of a rigid vertical translation of the whole model, from
+// its assembled mass matrix (supports released): an account of its mass
+// independent of the per-span bookkeeping.
+double calcRigidVerticalMass(const ViaductModel& v) {
+    const int n = v.fe.getDofCount();
+    Eigen::VectorXd uz = Eigen::VectorXd::Zero(n);
+    for (int i = 2; i < n; i += 6) uz[i] = 1;
+    FeModel free = v.fe;
+    free.supports.clear();
+    const FeSystem all = assembleFeSystem(free);
+    // Independent dofs of the unsupported model: map the rigid translation through T.
+    const Eigen::VectorXd q = solveLeastSquares(all.T, uz);
+    EXPECT_NEAR((all.T * q - uz).norm(), 0, 1e-9);  // links and supports let it through whole
+    return q.dot(all.M * q);
+}
+
 TEST(ViaductModel, MassPerSpanIsTheStudys) {
     for (const std::string& file : {kSesia, kSesiaShell}) {
         SCOPED_TRACE(file);
@@ -48,17 +64,9 @@ TEST(ViaductModel, MassPerSpanIsTheStudys) {
         ASSERT_EQ(v.span_mass_kg.size(), 7u);
         for (double m : v.span_mass_kg) EXPECT_NEAR(m / 1380e3, 1, 0.01) << m;  // "about 1380 t"
         // The FE mass matrix carries the same mass: rigid vertical translation of everything.
-        const int n = v.fe.getDofCount();
-        Eigen::VectorXd uz = Eigen::VectorXd::Zero(n);
-        for (int i = 2; i < n; i += 6) uz[i] = 1;
-        FeModel free = v.fe;
-        free.supports.clear();
-        const FeSystem all = assembleFeSystem(free);
-        // Independent dofs of the unsupported model: map the rigid translation through T.
-        const Eigen::VectorXd q = solveLeastSquares(all.T, uz);
         double total = 0;
         for (double m : v.span_mass_kg) total += m;
-        EXPECT_NEAR(q.dot(all.M * q) / total, 1, 1e-9);
+        EXPECT_NEAR(calcRigidVerticalMass(v) / total, 1, 1e-9);
     }
 }
 
@@ -244,14 +252,7 @@ TEST(ViaductModel, TheStudysElementsMakeAConsistentSpan) {
     ASSERT_EQ(v.spans, 1);
     EXPECT_FALSE(v.fe.solids.empty());
     EXPECT_NEAR(v.span_mass_kg[0] / 1380e3, 1, 0.01);
-    FeModel free = v.fe;
-    free.supports.clear();
-    const FeSystem all = assembleFeSystem(free);
-    Eigen::VectorXd uz = Eigen::VectorXd::Zero(v.fe.getDofCount());
-    for (int i = 2; i < uz.size(); i += 6) uz[i] = 1;
-    const Eigen::VectorXd q = solveLeastSquares(all.T, uz);
-    EXPECT_NEAR((all.T * q - uz).norm(), 0, 1e-9);
-    EXPECT_NEAR(q.dot(all.M * q) / v.span_mass_kg[0], 1, 1e-9);
+    EXPECT_NEAR(calcRigidVerticalMass(v) / v.span_mass_kg[0], 1, 1e-9);
 
     const FeSystem sys = assembleFeSystem(v.fe);
     ModeRequest r;
@@ -286,13 +287,7 @@ TEST(ViaductModel, ASolidBallastRunsOnOverThePiers) {
     const ViaductModel v = readViaductModel(path);
     ASSERT_EQ(v.spans, 2);
     EXPECT_NEAR(v.span_mass_kg[0] / v.span_mass_kg[1], 1, 1e-9);
-    FeModel free = v.fe;
-    free.supports.clear();
-    const FeSystem all = assembleFeSystem(free);
-    Eigen::VectorXd uz = Eigen::VectorXd::Zero(v.fe.getDofCount());
-    for (int i = 2; i < uz.size(); i += 6) uz[i] = 1;
-    const Eigen::VectorXd q = solveLeastSquares(all.T, uz);
-    EXPECT_NEAR(q.dot(all.M * q) / (v.span_mass_kg[0] + v.span_mass_kg[1]), 1, 1e-9);
+    EXPECT_NEAR(calcRigidVerticalMass(v) / (v.span_mass_kg[0] + v.span_mass_kg[1]), 1, 1e-9);
 
     const FeSystem sys = assembleFeSystem(v.fe);
     ModeRequest r;
