@@ -16,6 +16,7 @@ struct ViaductInput {
     int first_span_number = 1;  // the viaduct's number of the first span modelled: names its sensors
     double span_length_m = 0, pier_gap_m = 0, max_shell_width_m = 0;
     bool paired_bearings = false;
+    bool lateral_at_fixed_end_only = false;  // lateral_bearings: held at each end, or at the fixed end only
     bool shell = false;  // girder_model: shells, or one beam
     // deck_model (shell girder only): the slab, the ballast and the lateral
     // panels as eight-node solids (the study's Table 3), or the slab as

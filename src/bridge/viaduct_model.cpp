@@ -500,10 +500,11 @@ ViaductModel ViaductBuilder::build() {
             // (beam, holding its twist); longitudinal at the fixed end only.
             if (j == 0 || j == n) {
                 const bool fixed_end = in_.paired_bearings ? (span % 2 == 0) == (j == n) : j == 0;
+                const bool lateral = fixed_end || !in_.lateral_at_fixed_end_only;
                 if (in_.shell)
-                    for (int g : {0, 2}) m_.supports.push_back({s.girder[g], {fixed_end, true, true, false, false, false}});
+                    for (int g : {0, 2}) m_.supports.push_back({s.girder[g], {fixed_end, lateral, true, false, false, false}});
                 else
-                    m_.supports.push_back({nd.steel, {fixed_end, true, true, true, false, false}});
+                    m_.supports.push_back({nd.steel, {fixed_end, lateral, true, true, false, false}});
             }
             if (!v_.stations.empty()) {
                 if (j > 0) {

@@ -22,7 +22,7 @@ ViaductInput ViaductReader::read() const {
     const toml::table root = parse();
     const std::string top = "the viaduct";
     checkKeys(root, {"type", "name", "spans", "first_span_number", "span_length_m", "pier_gap_m", "elements_per_span",
-                     "girder_model", "deck_model", "max_shell_width_m", "fixed_bearings", "steel", "cross_frames", "slab",
+                     "girder_model", "deck_model", "max_shell_width_m", "fixed_bearings", "lateral_bearings", "steel", "cross_frames", "slab",
                      "studs", "ballast", "lateral_panels", "track"},
               top);
     if (require<std::string>(root, "type", top) != "composite-viaduct")
@@ -67,6 +67,12 @@ ViaductInput ViaductReader::read() const {
     if (fixed != "span-start" && fixed != "paired")
         fail(root.get("fixed_bearings"), "fixed_bearings must be \"span-start\" or \"paired\"");
     in.paired_bearings = fixed == "paired";
+    // Where the bearings hold the deck laterally: at each end of a span, or
+    // at its longitudinally fixed end only (the other end free to slide both ways).
+    const std::string lateral = get<std::string>(root, "lateral_bearings", "each-end", top);
+    if (lateral != "each-end" && lateral != "fixed-end")
+        fail(root.get("lateral_bearings"), "lateral_bearings must be \"each-end\" or \"fixed-end\"");
+    in.lateral_at_fixed_end_only = lateral == "fixed-end";
 
     const toml::table& st = table(root, "steel");
     checkKeys(st, {"E_Pa", "poisson", "density_kg_m3", "web_height_m", "web_thickness_m",

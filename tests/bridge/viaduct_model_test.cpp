@@ -6,6 +6,7 @@
 #include "bridge/modal_solver.h"
 #include "bridge/mode_checks.h"
 #include "bridge/viaduct_mode_shapes.h"
+#include "bridge/viaduct_table1.h"
 #include "common/units.h"
 #include "io/input_error.h"
 #include "test_paths.h"
@@ -243,10 +244,8 @@ TEST(ViaductModel, TheStudysElementsMakeAConsistentSpan) {
     // bridge/sesia/span2-solid.toml: shells, solids, beams, springs and
     // masses in one span. Its mass bookkeeping (per node, from each element)
     // against the assembled mass matrix (a rigid vertical translation's
-    // kinetic mass); the solve's residuals and M-orthonormality; the sensors
-    // under the viaduct's names; and its first bending against Table 4's
-    // 4.15 Hz (measured 4.187 Hz, +0.9%; the first torsion is not
-    // calibrated yet: docs/bridge.md).
+    // kinetic mass); the solve's residuals and M-orthonormality; Table 4's
+    // four families; a description naming span 2.
     const std::string file = test::getSourcePath("bridge/sesia/span2-solid.toml");
     const ViaductModel v = readViaductModel(file);
     ASSERT_EQ(v.spans, 1);
@@ -256,15 +255,25 @@ TEST(ViaductModel, TheStudysElementsMakeAConsistentSpan) {
 
     const FeSystem sys = assembleFeSystem(v.fe);
     ModeRequest r;
-    r.count = 4;
+    r.count = 12;
     const ModalSolution sol = solveModes(sys.K, sys.M, r, file);
     EXPECT_LT(calcMaxRelativeResidual(sys.K, sys.M, sol.omega2, sol.shapes), 1e-8);
     EXPECT_LT(calcMaxOrthonormalityError(sys.M, sol.shapes), 1e-9);
-    const ViaductModeShape first = classifyViaductMode(v, sys, sol.shapes.col(0));
-    EXPECT_EQ(first.description, "vertical bending 1, span 2");
-    // 3%, not the acceptance's 2%: the mesh is not converged to better than
-    // about 2% (docs/bridge.md), and this is a check of the model, not of Table 4.
-    EXPECT_NEAR(std::sqrt(sol.omega2[0]) / kTwoPi / 4.15, 1, 0.03);
+    std::vector<ViaductModeShape> shapes;
+    for (int i = 0; i < sol.omega2.size(); ++i) shapes.push_back(classifyViaductMode(v, sys, sol.shapes.col(i)));
+    // Table 4's families on the shipped mesh (measured -0.7%, -1.9%, +1.7%,
+    // -0.8%; not converged under refinement: docs/bridge.md).
+    const double table4_hz[] = {4.15, 9.01, 10.27, 14.56};
+    const std::vector<Table1Family> families = findTable1Families(shapes);
+    for (size_t k = 0; k < families.size(); ++k) {
+        ASSERT_GE(families[k].symmetric_mode, 0) << families[k].key;
+        EXPECT_NEAR(std::sqrt(sol.omega2[families[k].symmetric_mode]) / kTwoPi / table4_hz[k], 1, 0.02)
+            << families[k].key;
+    }
+    // The far end sliding laterally: the lowest mode is lateral, below the
+    // first bending, as the study's 300 modes begin at 2.78 Hz.
+    EXPECT_EQ(shapes[0].description, "lateral bending 1, span 2");
+    EXPECT_LT(std::sqrt(sol.omega2[0]) / kTwoPi, 4.15);
 }
 
 TEST(ViaductModel, ASolidBallastRunsOnOverThePiers) {
@@ -350,6 +359,7 @@ TEST(ViaductModel, BadDescriptionsNameTheLine) {
     expectError("fixed_bearings = \"paired\"", "max_shell_width_m = 1.0", "applies to girder_model = \"shell\" only");
     expectError("fixed_bearings = \"paired\"", "deck_model = \"solid\"", "applies to girder_model = \"shell\" only");
     expectError("torsion_factor = 0.27", "web_stiffeners = 2", "applies to girder_model = \"shell\" only");
+    expectError("fixed_bearings = \"paired\"", "lateral_bearings = \"none\"", "lateral_bearings must be");
     expectError("torsion_factor = 0.27", "torsion_factor = 1.5", "torsion_factor must lie in (0, 1]");
     expectError("web_thickness_m = 0.0101", "web_thickness_m = -0.0101", "web_thickness_m");
     expectError("width_m = 13.6", "width_m = 5.0", "must reach over the outer webs");
