@@ -69,6 +69,12 @@ Matrix6d calcElasticity(const Material& m) {
 
 }  // namespace
 
+double calcSolidVolume(const std::array<Eigen::Vector3d, 8>& x) {
+    double volume = 0;
+    for (const Eigen::Vector3d& g : getGaussPoints()) volume += evaluate(x, g).detJ;  // Gauss weights are 1
+    return volume;
+}
+
 std::string checkSolidGeometry(const std::array<Eigen::Vector3d, 8>& x) {
     double size = 0;
     for (int i = 0; i < 8; ++i)
@@ -77,8 +83,7 @@ std::string checkSolidGeometry(const std::array<Eigen::Vector3d, 8>& x) {
         for (int j = i + 1; j < 8; ++j)
             if ((x[i] - x[j]).norm() <= 1e-9 * size) return "two of its nodes coincide";
     const double tiny = 1e-9 * size * size * size;
-    double volume = 0;
-    for (const Eigen::Vector3d& g : getGaussPoints()) volume += evaluate(x, g).detJ;
+    const double volume = calcSolidVolume(x);
     if (volume < -tiny)
         return "its volume is negative: its node order is mirrored (nodes 0-3 must turn "
                "right-handed about the direction to node 4)";

@@ -34,4 +34,7 @@ std::string checkSolidGeometry(const std::array<Eigen::Vector3d, 8>& x_m);
 
 SolidMatrices calcSolidMatrices(const Material& m, const std::array<Eigen::Vector3d, 8>& x_m);
 
+// The volume the element's quadrature integrates (its consistent mass sums to rho times it).
+double calcSolidVolume(const std::array<Eigen::Vector3d, 8>& x_m);
+
 }  // namespace tb

@@ -46,11 +46,7 @@ void calcViaductMasses(ViaductModel& v) {
     for (const FeSolid& e : m.solids) {
         std::array<Eigen::Vector3d, 8> x;
         for (int i = 0; i < 8; ++i) x[i] = m.nodes_m[e.nodes[i]];
-        // A rigid translation's kinetic mass: the sum of one direction's block, rho V.
-        const Eigen::Matrix<double, 24, 24> M = calcSolidMatrices(m.solid_materials[e.material], x).M;
-        double mass = 0;
-        for (int i = 0; i < 24; i += 3)
-            for (int j = 0; j < 24; j += 3) mass += M(i, j);
+        const double mass = m.solid_materials[e.material].density_kg_m3 * calcSolidVolume(x);
         for (int i = 0; i < 8; ++i) addMass(e.nodes[i], x[i], mass / 8);
     }
     for (const FePointMass& p : m.masses) addMass(p.node, m.nodes_m[p.node], p.mass_kg);

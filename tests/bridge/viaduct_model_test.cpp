@@ -58,6 +58,17 @@ double calcRigidVerticalMass(const ViaductModel& v) {
     return q.dot(all.M * q);
 }
 
+// The first `count` modes, with the proof of the solve: residuals and
+// M-orthonormality of what came out.
+ModalSolution solveCheckedModes(const FeSystem& sys, int count, const std::string& source) {
+    ModeRequest r;
+    r.count = count;
+    const ModalSolution sol = solveModes(sys.K, sys.M, r, source);
+    EXPECT_LT(calcMaxRelativeResidual(sys.K, sys.M, sol.omega2, sol.shapes), 1e-8);
+    EXPECT_LT(calcMaxOrthonormalityError(sys.M, sol.shapes), 1e-9);
+    return sol;
+}
+
 TEST(ViaductModel, MassPerSpanIsTheStudys) {
     for (const std::string& file : {kSesia, kSesiaShell}) {
         SCOPED_TRACE(file);
@@ -222,11 +233,7 @@ TEST(ViaductModel, TheStudysSpanModelHasTable4sBendingAndFirstTorsion) {
     ASSERT_EQ(v.spans, 1);
     EXPECT_NEAR(v.span_mass_kg[0] / 1380e3, 1, 0.03);
     const FeSystem sys = assembleFeSystem(v.fe);
-    ModeRequest r;
-    r.count = 8;
-    const ModalSolution sol = solveModes(sys.K, sys.M, r, file);
-    EXPECT_LT(calcMaxRelativeResidual(sys.K, sys.M, sol.omega2, sol.shapes), 1e-8);
-    EXPECT_LT(calcMaxOrthonormalityError(sys.M, sol.shapes), 1e-9);
+    const ModalSolution sol = solveCheckedModes(sys, 8, file);
     std::map<std::pair<std::string, int>, double> lowest;  // per (kind, order)
     for (int i = 0; i < sol.omega2.size(); ++i) {
         const ViaductModeShape s = classifyViaductMode(v, sys, sol.shapes.col(i));
@@ -254,11 +261,7 @@ TEST(ViaductModel, TheStudysElementsMakeAConsistentSpan) {
     EXPECT_NEAR(calcRigidVerticalMass(v) / v.span_mass_kg[0], 1, 1e-9);
 
     const FeSystem sys = assembleFeSystem(v.fe);
-    ModeRequest r;
-    r.count = 12;
-    const ModalSolution sol = solveModes(sys.K, sys.M, r, file);
-    EXPECT_LT(calcMaxRelativeResidual(sys.K, sys.M, sol.omega2, sol.shapes), 1e-8);
-    EXPECT_LT(calcMaxOrthonormalityError(sys.M, sol.shapes), 1e-9);
+    const ModalSolution sol = solveCheckedModes(sys, 12, file);
     std::vector<ViaductModeShape> shapes;
     for (int i = 0; i < sol.omega2.size(); ++i) shapes.push_back(classifyViaductMode(v, sys, sol.shapes.col(i)));
     // Table 4's families on the shipped mesh (measured -0.7%, -1.9%, +1.7%,
