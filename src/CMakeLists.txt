@@ -58,6 +58,7 @@ add_library(trainbridge_core STATIC
   solvers/moving_load_solver.cpp
   solvers/run_solver.cpp
   solvers/critical_speed.cpp
+  solvers/static_response.cpp
   signal/lowpass.cpp
   signal/spectrum.cpp
   signal/comfort_weighting.cpp
@@ -71,6 +72,12 @@ add_library(trainbridge_core STATIC
   output/run_outputs.cpp
   output/compare_outputs.cpp
   output/sweep_outputs.cpp
+  output/campaign_outputs.cpp
+  campaign/en1991_dynamics.cpp
+  campaign/campaign_reader.cpp
+  campaign/campaign_plan.cpp
+  campaign/case_store.cpp
+  campaign/campaign_runner.cpp
 )
 # The default scenario is embedded in the command; its paths stay relative
 # to where it lives in the source tree.
@@ -88,7 +95,7 @@ target_link_libraries(trainbridge_core
   PUBLIC Eigen3::Eigen ${Simbody_LIBRARIES} trainbridge_warnings
   PRIVATE ${CHOLMOD_LIBRARY}
   PRIVATE ${urdfdom_LIBRARIES} PkgConfig::TINYXML
-  PUBLIC tomlplusplus::tomlplusplus)
+  PUBLIC tomlplusplus::tomlplusplus Threads::Threads)
 
 add_executable(trainbridge
   cli/main.cpp
@@ -102,6 +109,7 @@ add_executable(trainbridge
   cli/ambient_command.cpp
   cli/comfort_command.cpp
   cli/irregularity_command.cpp
+  cli/campaign_command.cpp
 )
 target_link_libraries(trainbridge PRIVATE trainbridge_core CLI11::CLI11
   nlohmann_json::nlohmann_json)

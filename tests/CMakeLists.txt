@@ -40,10 +40,14 @@ trainbridge_test(vehicle_tests
   vehicle/static_equilibrium_test.cpp
   vehicle/vehicle_modes_test.cpp
   vehicle/multibody_vehicle_test.cpp
+  vehicle/hslm_trains_test.cpp
 )
-trainbridge_test(cli_tests cli/cli_test.cpp
+trainbridge_test(cli_tests cli/cli_test.cpp cli/campaign_cli_test.cpp
   SLOW Cli.FreeVibrationOfARunFeedsOma Cli.RunWritesSummaryAndHistories Cli.BridgeModesJsonOfTheStudysSpanModelHasTable4 Cli.RoughRunsWriteTheirProfileAndTheCarsComfort
-    Cli.CompareWritesTheThreeSolversAndTheirDifferences)
+    Cli.CompareWritesTheThreeSolversAndTheirDifferences
+    CampaignCli.KilledAtARandomMomentAndResumedEndsAsAnUninterruptedRun
+    CampaignCli.TwoThreadsAndTwoMpiRanksWriteWhatOneThreadWrites
+    CampaignCli.AnEditedCampaignRecomputesOnlyTheCasesItChanged)
 add_dependencies(cli_tests trainbridge)
 trainbridge_test(bridge_tests
   bridge/beam_element_test.cpp
@@ -67,7 +71,7 @@ trainbridge_test(bridge_tests
 )
 trainbridge_test(coupling_tests coupling/wheel_rail_contact_test.cpp
   coupling/monolithic_solver_test.cpp coupling/staggered_solver_test.cpp
-  coupling/moving_load_solver_test.cpp coupling/critical_speed_test.cpp
+  coupling/moving_load_solver_test.cpp coupling/critical_speed_test.cpp coupling/static_response_test.cpp
   coupling/rail_following_vehicle_test.cpp
   coupling/sesia_run_test.cpp coupling/study_span_run_test.cpp
   coupling/lateral_contact_test.cpp coupling/eccentric_track_test.cpp
@@ -93,3 +97,7 @@ trainbridge_test(signal_tests signal/lowpass_test.cpp signal/spectrum_test.cpp
   signal/comfort_weighting_test.cpp signal/comfort_indices_test.cpp signal/third_octave_test.cpp)
 trainbridge_test(oma_tests oma/ssi_cov_test.cpp oma/ambient_test.cpp
   oma/record_window_test.cpp oma/model_matching_test.cpp)
+trainbridge_test(campaign_tests
+  campaign/en1991_dynamics_test.cpp
+  campaign/campaign_test.cpp
+  SLOW Campaign.AVehicleTrainRunsWithItsSolverAndReportsItsCarBodies)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace tb {
@@ -28,7 +29,7 @@ nlohmann::json toJson(const Eigen::MatrixXd& A) {  // one array per row
 class ModalFileReader {
 public:
     explicit ModalFileReader(std::string path) : path_(std::move(path)) {}
-    ModalBridge read();
+    ModalBridge read(std::istream& in);
 
 private:
     [[noreturn]] void fail(const std::string& what) const { throw InputError(path_, 0, what); }
@@ -57,9 +58,7 @@ private:
     std::string path_;
 };
 
-ModalBridge ModalFileReader::read() {
-    std::ifstream in(path_);
-    if (!in) fail("cannot open the modal file");
+ModalBridge ModalFileReader::read(std::istream& in) {
     nlohmann::json j;
     try {
         in >> j;
@@ -185,7 +184,7 @@ ModalBridge keepModes(ModalBridge b, int n) {
     return b;
 }
 
-void writeModalFile(const ModalBridge& b, const std::string& path) {
+std::string formatModalText(const ModalBridge& b) {
     nlohmann::json j;
     j["format"] = kFormat;
     j["version"] = kVersion;
@@ -207,9 +206,23 @@ void writeModalFile(const ModalBridge& b, const std::string& path) {
     for (const RecoveryRow& r : b.outputs)
         j["outputs"].push_back({{"name", r.name}, {"quantity", r.quantity}, {"unit", r.unit},
                                 {"row", std::vector<double>(r.row.data(), r.row.data() + r.row.size())}});
-    writeFileAtomically(path, "the modal file", [&](std::ostream& out) { out << j.dump() << "\n"; });
+    return j.dump() + "\n";
 }
 
-ModalBridge readModalFile(const std::string& path) { return ModalFileReader(path).read(); }
+void writeModalFile(const ModalBridge& b, const std::string& path) {
+    const std::string text = formatModalText(b);
+    writeFileAtomically(path, "the modal file", [&](std::ostream& out) { out << text; });
+}
+
+ModalBridge readModalFile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path, 0, "cannot open the modal file");
+    return ModalFileReader(path).read(in);
+}
+
+ModalBridge parseModalText(const std::string& text, const std::string& source) {
+    std::istringstream in(text);
+    return ModalFileReader(source).read(in);
+}
 
 }  // namespace tb

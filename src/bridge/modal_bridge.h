@@ -77,5 +77,10 @@ ModalBridge keepModes(ModalBridge bridge, int count);
 // write leaves no file. Reading checks every size against the mode count.
 void writeModalFile(const ModalBridge& bridge, const std::string& path);
 ModalBridge readModalFile(const std::string& path);
+// The same file as text, every number to the digits that read back to the
+// same double (so a bridge sent as text arrives bit for bit); `source` is
+// what errors name.
+std::string formatModalText(const ModalBridge& bridge);
+ModalBridge parseModalText(const std::string& text, const std::string& source);
 
 }  // namespace tb

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "bridge/modal_bridge.h"
+#include "campaign/campaign_plan.h"
 #include "scenario/scenario.h"
 #include "solvers/results.h"
 #include "vehicle/consist.h"
@@ -25,11 +26,18 @@ void addOmaCommand(CLI::App& app);
 void addAmbientCommand(CLI::App& app);
 void addComfortCommand(CLI::App& app);
 void addIrregularityCommand(CLI::App& app);
+void addCampaignCommand(CLI::App& app);
 
 // One solver on a scenario, with a progress line; a diverging run says why
 // and ends the command with exit code 3.
 Results runScenarioSolver(const Scenario& s, SolverKind solver, const Train& train,
                           const ModalBridge& bridge, const char* command);
+
+// A campaign's bridges loaded and its cases listed, with a line per bridge.
+CampaignPlan prepareCampaign(const Campaign& c);
+// Every case's record, those missing from DIR/cases run on `threads`
+// threads (0: every core), with a progress line.
+std::vector<nlohmann::json> runCampaignCases(const CampaignPlan& plan, const std::string& dir, int threads);
 
 // The --solver option of run and sweep, checked against the solvers' names.
 void addSolverOption(CLI::App& cmd, std::string& solver);

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     tb::cli::addAmbientCommand(app);
     tb::cli::addComfortCommand(app);
     tb::cli::addIrregularityCommand(app);
+    tb::cli::addCampaignCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {

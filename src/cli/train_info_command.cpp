@@ -40,7 +40,12 @@ void runTrainInfo(const Options& o) {
     }
     j["axles"] = nlohmann::json::array();
     double total_load = 0;
-    for (const Axle& a : train.findAxles()) {
+    for (const AxleLoad& a : train.axle_loads) {
+        total_load += a.static_load_N;
+        j["axles"].push_back({{"distance_from_front_m", a.distance_from_front_m},
+                              {"static_load_kN", a.static_load_N / 1000}});
+    }
+    for (const Axle& a : train.hasVehicles() ? train.findAxles() : std::vector<Axle>{}) {
         const int type = train.vehicles[a.vehicle].type;
         const std::vector<int> w = train.types[type].spec.findWheelsets();
         const int k = std::find(w.begin(), w.end(), a.wheelset) - w.begin();
@@ -52,10 +57,22 @@ void runTrainInfo(const Options& o) {
                               {"static_load_kN", load / 1000}});
     }
     j["total_axle_load_kN"] = total_load / 1000;
+    // A train of axle loads weighs what its axles carry.
+    if (!train.hasVehicles()) j["total_mass_kg"] = mass = total_load / kStandardGravity_m_s2;
     j["total_weight_kN"] = mass * kStandardGravity_m_s2 / 1000;
+    j["axle_count"] = j["axles"].size();
 
     if (o.json) {
         std::cout << j.dump(2) << "\n";
+        return;
+    }
+    if (!train.hasVehicles()) {
+        std::printf("%s: a train of axle loads, %zu axles over %.3f m, %.2f kN\n\n%4s %14s %10s\n",
+                    train.name.c_str(), train.axle_loads.size(), train.calcLength(), total_load / 1000, "axle",
+                    "from_front_m", "load_kN");
+        for (size_t k = 0; k < train.axle_loads.size(); ++k)
+            std::printf("%4zu %14.4f %10.2f\n", k + 1, train.axle_loads[k].distance_from_front_m,
+                        train.axle_loads[k].static_load_N / 1000);
         return;
     }
     std::printf("%s: %zu vehicles, %.1f m, %.1f t; static equilibrium on a rigid track\n"
@@ -79,8 +96,8 @@ void runTrainInfo(const Options& o) {
 void addTrainInfoCommand(CLI::App& app) {
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand(
-        "train-info", "Vehicles, axle positions and static axle loads of a train consist");
-    cmd->add_option("file", o->file, "Consist file (TOML), e.g. vehicles/etr500y.toml")
+        "train-info", "Vehicles, axle positions and static axle loads of a train (a consist or a train of axle loads)");
+    cmd->add_option("file", o->file, "Train file (TOML), e.g. vehicles/etr500y.toml or vehicles/hslm_a1.toml")
         ->required();
     cmd->add_flag("--json", o->json, "Print JSON");
     cmd->callback([o] { runTrainInfo(*o); });

@@ -29,6 +29,19 @@ TrainLayout calcTrainLayout(const Train& train, const ModalBridge& bridge, int t
     const std::vector<Axle> axles = train.findAxles();
     const double lead = axles.front().distance_from_front_m;
     t.last_axle_m = train.calcLastAxleOffset();
+    for (int a = 0; a < static_cast<int>(train.axle_loads.size()); ++a)
+        for (int side : {+1, -1}) {
+            TrainWheel w;
+            w.vehicle = -1;
+            w.wheelset = a;
+            w.rail_line = side > 0 ? left : right;
+            w.left_rail = side > 0;
+            w.x_ref_m = -train.axle_loads[a].distance_from_front_m;
+            w.y_m = side * half_spacing;
+            w.static_load_N = 0.5 * train.axle_loads[a].static_load_N;
+            w.name = "a" + std::to_string(a + 1) + (side > 0 ? "_left" : "_right");
+            t.wheels.push_back(w);
+        }
     for (int v = 0; v < static_cast<int>(train.vehicles.size()); ++v) {
         const VehicleType& type = train.types[train.vehicles[v].type];
         const double origin = lead - (train.vehicles[v].front_m + type.length_m / 2);

@@ -15,14 +15,14 @@
 namespace tb {
 
 struct TrainWheel {
-    int vehicle = 0;         // from the front
-    int wheelset = 0;        // body index in the vehicle's spec
+    int vehicle = 0;         // from the front; -1 in a train of axle loads
+    int wheelset = 0;        // body index in the vehicle's spec; the axle in a train of axle loads
     int rail_line = 0;       // in ModalBridge::rail_lines
     bool left_rail = true;   // which rail's irregularity it feels (track/irregularity_profile.h)
     double x_ref_m = 0;      // travelling frame: the leading axle at 0, x forward
     double y_m = 0;          // contact point, lateral (y left), track frame
     double static_load_N = 0;
-    std::string name;        // vN_wsK_left / _right
+    std::string name;        // vN_wsK_left / _right; aK_left / _right in a train of axle loads
 };
 
 struct TrainLayout {

@@ -96,14 +96,19 @@ Results calcMovingLoadResponse(const ModalBridge& bridge, const std::vector<Movi
     return r;
 }
 
+std::vector<MovingLoad> findMovingLoads(const TrainLayout& layout) {
+    std::vector<MovingLoad> loads;
+    for (const TrainWheel& w : layout.wheels) loads.push_back({w.rail_line, w.x_ref_m, w.static_load_N});
+    return loads;
+}
+
 Results runMovingLoad(const Train& train, const ModalBridge& bridge, const RunSettings& settings) {
     const auto start = std::chrono::steady_clock::now();
     if (settings.irregularity)
         throw UnusableSettings("the moving-load model has no vehicles, so no track irregularity can act on "
                                "it (run it on smooth rails: without [irregularity])");
     const TrainLayout layout = calcTrainLayout(train, bridge, settings.placement.track);
-    std::vector<MovingLoad> loads;
-    for (const TrainWheel& w : layout.wheels) loads.push_back({w.rail_line, w.x_ref_m, w.static_load_N});
+    const std::vector<MovingLoad> loads = findMovingLoads(layout);
     Results r = calcMovingLoadResponse(bridge, loads, settings,
                                calcEndTime(settings, layout.last_axle_m, bridge.length_m));
     // The wheels carry their static loads throughout.

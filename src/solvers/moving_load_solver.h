@@ -27,7 +27,11 @@ struct MovingLoad {
 Results calcMovingLoadResponse(const ModalBridge& bridge, const std::vector<MovingLoad>& loads,
                        const RunSettings& settings, double t_end);
 
-// The train's static wheel loads (coupling/train_wheels.h) as moving loads.
+struct TrainLayout;
+// The layout's wheels (coupling/train_wheels.h) as their static loads.
+std::vector<MovingLoad> findMovingLoads(const TrainLayout& layout);
+
+// The train's static wheel loads as moving loads.
 // UnusableSettings with an irregularity: there are no vehicles to feel it.
 Results runMovingLoad(const Train& train, const ModalBridge& bridge, const RunSettings& settings);
 

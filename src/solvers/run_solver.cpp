@@ -8,6 +8,9 @@ namespace tb {
 
 Results runSolver(SolverKind solver, const Train& train, const ModalBridge& bridge,
                   const RunSettings& settings, const std::function<void(double, double)>& progress) {
+    if (!train.hasVehicles() && solver != SolverKind::MovingLoad)
+        throw UnusableSettings(train.name + " is a train of axle loads, without vehicles: only the moving-load "
+                               "solver runs it (solver = \"moving-load\")");
     if (solver == SolverKind::Monolithic) return runMonolithic(train, bridge, settings, progress);
     if (solver == SolverKind::Staggered) return runStaggered(train, bridge, settings, progress);
     return runMovingLoad(train, bridge, settings);

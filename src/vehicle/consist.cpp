@@ -15,11 +15,46 @@ class ConsistReader : public TomlReader {
 public:
     using TomlReader::TomlReader;
     Train read();
+
+private:
+    Train readConsist(const toml::table& root);
+    Train readAxleLoads(const toml::table& root);
 };
 
 Train ConsistReader::read() {
     const toml::table root = parse();
-    checkKeys(root, {"name", "types", "consist"}, "the consist file");
+    return root.get("axles") ? readAxleLoads(root) : readConsist(root);
+}
+
+Train ConsistReader::readAxleLoads(const toml::table& root) {
+    checkKeys(root, {"name", "axles"}, "the train of axle loads");
+    Train train;
+    train.name = require<std::string>(root, "name", "the train of axle loads");
+    const toml::array* axles = root["axles"].as_array();
+    if (!axles || axles->empty())
+        fail(root.get("axles"), "expected axles = [{ distance_from_front_m = ..., static_load_kN = ... }, ...], "
+                                "the first axle at 0");
+    for (const toml::node& n : *axles) {
+        const std::string where = "axles[" + std::to_string(train.axle_loads.size() + 1) + "]";
+        const toml::table* t = n.as_table();
+        if (!t) fail(&n, where + ": expected { distance_from_front_m = ..., static_load_kN = ... }");
+        checkKeys(*t, {"distance_from_front_m", "static_load_kN"}, where);
+        AxleLoad a;
+        a.distance_from_front_m = requirePositive(*t, "distance_from_front_m", where, true);
+        a.static_load_N = 1e3 * requirePositive(*t, "static_load_kN", where);
+        if (train.axle_loads.empty() && a.distance_from_front_m != 0)
+            fail(t->get("distance_from_front_m"), where + ": the first axle is the train's front, at 0 m");
+        if (!train.axle_loads.empty() && a.distance_from_front_m <= train.axle_loads.back().distance_from_front_m)
+            fail(t->get("distance_from_front_m"), where + ": expected a distance beyond the axle before it (" +
+                                                      std::to_string(train.axle_loads.back().distance_from_front_m) +
+                                                      " m), the axles in order from the front");
+        train.axle_loads.push_back(a);
+    }
+    return train;
+}
+
+Train ConsistReader::readConsist(const toml::table& root) {
+    checkKeys(root, {"name", "types", "consist"}, "the consist file (or axles = [...] for a train of axle loads)");
     Train train;
     train.name = require<std::string>(root, "name", "the consist file");
 
@@ -36,7 +71,8 @@ Train ConsistReader::read() {
         VehicleType type;
         type.name = std::string(key.str());
         type.length_m = requirePositive(*t, "length_m", where);
-        type.spec = readVehicleSpec((dir / require<std::string>(*t, "file", where)).string());
+        type.file = (dir / require<std::string>(*t, "file", where)).string();
+        type.spec = readVehicleSpec(type.file);
         if (t->get("floor_height_m")) type.floor_height_m = requirePositive(*t, "floor_height_m", where);
         for (int w : type.spec.findWheelsets()) {
             const double x = type.spec.bodies[w].com_m.x();
@@ -67,6 +103,7 @@ Train ConsistReader::read() {
 }  // namespace
 
 double Train::calcLength() const {
+    if (!hasVehicles()) return axle_loads.back().distance_from_front_m;
     double l = 0;
     for (const TrainVehicle& v : vehicles) l += types[v.type].length_m;
     return l;
@@ -79,6 +116,8 @@ double Train::calcLastAxleOffset() const {
 
 std::vector<Axle> Train::findAxles() const {
     std::vector<Axle> axles;
+    for (int i = 0; i < static_cast<int>(axle_loads.size()); ++i)
+        axles.push_back({-1, i, axle_loads[i].distance_from_front_m});
     for (int i = 0; i < static_cast<int>(vehicles.size()); ++i) {
         const VehicleType& t = types[vehicles[i].type];
         // The vehicle frame's origin is at its centre, x forward.
@@ -91,6 +130,10 @@ std::vector<Axle> Train::findAxles() const {
     return axles;
 }
 
-Train readTrain(const std::string& path) { return ConsistReader(path).read(); }
+Train readTrain(const std::string& path) {
+    Train train = ConsistReader(path).read();
+    train.file = path;
+    return train;
+}
 
 }  // namespace tb

@@ -1,4 +1,5 @@
 // The command as a user meets it: output formats, exit codes, messages.
+#include "command_runner.h"
 #include "test_paths.h"
 
 #include "common/units.h"
@@ -20,21 +21,8 @@
 
 namespace {
 
-struct Result {
-    int exit_code;
-    std::string out;  // stdout and stderr
-};
-
-Result run(const std::string& args) {
-    const std::string cmd = std::string(TRAINBRIDGE_BINARY) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf;
-    for (size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
-    const int status = pclose(p);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
+using tb::test::Result;
+using tb::test::run;
 using tb::test::getSourcePath;
 using tb::test::getTestData;
 using tb::test::getTestDir;

@@ -1,0 +1,140 @@
+#include "campaign/campaign_plan.h"
+
+#include "bridge/bridge_loader.h"
+#include "common/units.h"
+#include "io/input_error.h"
+#include "scenario/scenario_bridge.h"
+#include "scenario/scenario_track.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace tb {
+namespace {
+
+// The record format of a stored case: part of every key, so that a new
+// format recomputes rather than misreads.
+constexpr int kCaseFormat = 1;
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, 0, "cannot open");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The base scenario as one bridge's cases use it: errors name the campaign's lines.
+Scenario makeBridgeScenario(const Campaign& c, const CampaignBridge& b) {
+    Scenario s = c.base;
+    s.file = c.file;
+    s.bridge_file = b.file;
+    s.output = b.output;
+    s.key_lines = b.key_lines;
+    return s;
+}
+
+}  // namespace
+
+std::string hashText(const std::string& text) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    return hex;
+}
+
+std::string loadCampaignBridgeText(const Campaign& c, int index, double* fmax_hz) {
+    const CampaignBridge& cb = c.bridges[index];
+    Scenario s = makeBridgeScenario(c, cb);
+    double cutoff = 0;
+    if (c.en1991_modes) {
+        // n0 and n3 first, then every mode up to the cutoff.
+        ModeRequest first;
+        first.count = 3;
+        const ModalBridge probe = loadModalBridge(cb.file, first, s.cache_dir);
+        cutoff = calcModeCutoff_hz(probe.frequency_hz);
+        s.modes = ModeRequest{};
+        s.modes.fmax_hz = cutoff;
+    }
+    if (c.en1991_damping)
+        s.damping_ratio = {calcTable66DampingRatio(cb.type, cb.span_m) + calcInteractionDampingRatio(cb.span_m)};
+    if (fmax_hz) *fmax_hz = cutoff;
+    return formatModalText(loadScenarioBridge(s));
+}
+
+CampaignPlan planCampaign(Campaign c, const std::vector<std::string>& bridge_texts,
+                          const std::vector<double>& fmax_hz) {
+    CampaignPlan plan;
+    const double fastest_m_s = kmhToMs(c.speeds_kmh.back());
+    for (size_t b = 0; b < c.bridges.size(); ++b) {
+        PlannedBridge p;
+        p.modal = parseModalText(bridge_texts[b], c.bridges[b].file);
+        p.scenario = makeBridgeScenario(c, c.bridges[b]);
+        p.fmax_hz = fmax_hz[b];
+        if (p.scenario.irregularity.isOn() && c.base.findLine("approach_m") == 0)
+            p.scenario.run.placement.front_x0_m = -calcDefaultApproach_m(p.scenario.irregularity, fastest_m_s);
+        plan.bridges.push_back(std::move(p));
+    }
+    for (const CampaignTrain& ct : c.trains) {
+        PlannedTrain t;
+        t.train = readTrain(ct.file);
+        t.name = ct.name.empty() ? t.train.name : ct.name;
+        t.solver = ct.solver;
+        if (!t.train.hasVehicles() && t.solver != SolverKind::MovingLoad)
+            throw InputError(c.file, ct.line, t.name + " is a train of axle loads, without vehicles: only the "
+                                                       "moving-load solver runs it (solver = \"moving-load\")");
+        if (t.solver == SolverKind::MovingLoad && c.base.irregularity.isOn())
+            throw InputError(c.file, ct.line, t.name + ": the moving-load model has no vehicles to feel the base "
+                                                       "scenario's [irregularity]");
+        for (const PlannedTrain& other : plan.trains)
+            if (other.name == t.name)
+                throw InputError(c.file, ct.line, "a second train named '" + t.name + "' (give each a name)");
+        std::string inputs = readText(ct.file);
+        for (const VehicleType& type : t.train.types) inputs += readText(type.file);
+        t.inputs_hash = hashText(inputs);
+        plan.trains.push_back(std::move(t));
+    }
+    plan.irregularity.resize(c.bridges.size());
+    for (size_t b = 0; b < c.bridges.size(); ++b)
+        for (const PlannedTrain& t : plan.trains)
+            plan.irregularity[b].push_back(
+                t.solver == SolverKind::MovingLoad
+                    ? nullptr
+                    : makeScenarioIrregularity(plan.bridges[b].scenario, t.train, plan.bridges[b].modal, fastest_m_s));
+
+    const std::string settings_hash = hashText(c.base_text);
+    for (size_t b = 0; b < c.bridges.size(); ++b) {
+        const std::string modes_hash = hashText(bridge_texts[b]);
+        const OutputSettings& o = c.bridges[b].output;
+        const nlohmann::json outputs = {{"points", o.points},
+                                        {"strains", o.strains},
+                                        {"studs", o.studs},
+                                        {"lowpass_hz", o.lowpass_hz},
+                                        {"vertical_weighting", static_cast<int>(o.vertical_weighting)}};
+        for (size_t t = 0; t < plan.trains.size(); ++t)
+            for (double v : c.speeds_kmh) {
+                CampaignCase k;
+                k.bridge = b;
+                k.train = t;
+                k.speed_kmh = v;
+                k.definition = {{"format", kCaseFormat},
+                                {"bridge", c.bridges[b].name},
+                                {"bridge_modes", modes_hash},
+                                {"train", plan.trains[t].name},
+                                {"train_inputs", plan.trains[t].inputs_hash},
+                                {"solver", getSolverName(plan.trains[t].solver)},
+                                {"speed_kmh", v},
+                                {"run_settings", settings_hash},
+                                {"outputs", outputs}};
+                k.key = hashText(k.definition.dump());
+                plan.cases.push_back(std::move(k));
+            }
+    }
+    plan.campaign = std::move(c);
+    return plan;
+}
+
+}  // namespace tb
