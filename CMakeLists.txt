@@ -37,6 +37,12 @@ find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+# Campaigns over MPI ranks (Debian's Open MPI): on when it is found.
+find_package(MPI QUIET COMPONENTS CXX)
+option(TRAINBRIDGE_MPI "Spread campaigns over MPI ranks (Open MPI)" ${MPI_CXX_FOUND})
+if(TRAINBRIDGE_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 add_library(trainbridge_warnings INTERFACE)
 target_compile_options(trainbridge_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

@@ -79,6 +79,11 @@ add_library(trainbridge_core STATIC
   campaign/case_store.cpp
   campaign/campaign_runner.cpp
 )
+if(TRAINBRIDGE_MPI)
+  target_sources(trainbridge_core PRIVATE campaign/campaign_mpi.cpp)
+  target_link_libraries(trainbridge_core PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(trainbridge_core PUBLIC TRAINBRIDGE_MPI)
+endif()
 # The default scenario is embedded in the command; its paths stay relative
 # to where it lives in the source tree.
 set(TRAINBRIDGE_DEFAULT_SCENARIO ${PROJECT_SOURCE_DIR}/bridge/sesia/etr500y-288kmh.toml)

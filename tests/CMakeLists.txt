@@ -15,7 +15,8 @@ function(trainbridge_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     TRAINBRIDGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    TRAINBRIDGE_BINARY="$<TARGET_FILE:trainbridge>")
+    TRAINBRIDGE_BINARY="$<TARGET_FILE:trainbridge>"
+    $<$<BOOL:${TRAINBRIDGE_MPI}>:TRAINBRIDGE_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
   set(excluded ${arg_SLOW} ${arg_SYSTEM})
   list(JOIN excluded ":" excluded)
   if(excluded)

@@ -5,7 +5,6 @@
 #include "output/run_outputs.h"
 #include "scenario/scenario_run.h"
 
-#include <atomic>
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -37,55 +36,63 @@ std::string runCampaignCase(const CampaignPlan& plan, int index) {
     return record.dump() + "\n";
 }
 
-std::vector<int> findMissingCases(const CampaignPlan& plan, const CaseStore& store,
-                                  std::vector<nlohmann::json>& records) {
-    records.assign(plan.cases.size(), nlohmann::json());
-    std::vector<int> missing;
+CaseLedger::CaseLedger(const CampaignPlan& plan, const CaseStore& store, ProgressCallback progress)
+    : plan_(plan), store_(store), progress_(std::move(progress)), records_(plan.cases.size()) {
     for (int i = 0; i < static_cast<int>(plan.cases.size()); ++i) {
         std::optional<nlohmann::json> r = store.find(plan.cases[i]);
         if (r)
-            records[i] = std::move(*r);
+            records_[i] = std::move(*r);
         else
-            missing.push_back(i);
+            missing_.push_back(i);
     }
-    return missing;
+    p_.total = plan.cases.size();
+    p_.stored = p_.total - missing_.size();
+}
+
+int CaseLedger::take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return next_ < missing_.size() && !fault_ ? missing_[next_++] : -1;
+}
+
+void CaseLedger::finish(int index, const std::string& record_text) {
+    store_.store(plan_.cases[index], record_text);
+    nlohmann::json record = nlohmann::json::parse(record_text);
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++p_.done;
+    if (record["status"] != "ok") ++p_.failed;
+    records_[index] = std::move(record);
+    p_.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (progress_) progress_(p_);
+}
+
+void CaseLedger::fault(std::exception_ptr e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!fault_) fault_ = e;
+}
+
+void CaseLedger::work(const CampaignPlan& plan) {
+    try {
+        for (int i; (i = take()) >= 0;) finish(i, runCampaignCase(plan, i));
+    } catch (...) {
+        // A store that cannot be written ends the campaign once the running cases
+        // end.
+        fault(std::current_exception());
+    }
+}
+
+std::vector<nlohmann::json> CaseLedger::release() {
+    if (fault_) std::rethrow_exception(fault_);
+    return std::move(records_);
 }
 
 std::vector<nlohmann::json> runCampaign(const CampaignPlan& plan, const CaseStore& store, int threads,
                                         const ProgressCallback& progress) {
-    std::vector<nlohmann::json> records;
-    const std::vector<int> missing = findMissingCases(plan, store, records);
-    const auto start = std::chrono::steady_clock::now();
-    CampaignProgress p;
-    p.total = plan.cases.size();
-    p.stored = p.total - missing.size();
-    std::mutex mutex;  // guards records, p and the progress callback
-    std::atomic<size_t> next{0};
-    std::exception_ptr fault;  // a store that cannot be written ends the campaign, after the running cases
-    auto work = [&] {
-        for (size_t n; (n = next++) < missing.size();) try {
-            const int i = missing[n];
-            const std::string text = runCampaignCase(plan, i);
-            store.store(plan.cases[i], text);
-            nlohmann::json record = nlohmann::json::parse(text);
-            std::lock_guard<std::mutex> lock(mutex);
-            ++p.done;
-            if (record["status"] != "ok") ++p.failed;
-            records[i] = std::move(record);
-            p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            if (progress) progress(p);
-        } catch (...) {
-            std::lock_guard<std::mutex> lock(mutex);
-            if (!fault) fault = std::current_exception();
-            next = missing.size();
-        }
-    };
+    CaseLedger ledger(plan, store, progress);
     std::vector<std::thread> pool;
-    for (int k = 1; k < threads; ++k) pool.emplace_back(work);
-    work();
+    for (int k = 1; k < threads; ++k) pool.emplace_back([&] { ledger.work(plan); });
+    ledger.work(plan);
     for (std::thread& t : pool) t.join();
-    if (fault) std::rethrow_exception(fault);
-    return records;
+    return ledger.release();
 }
 
 }  // namespace tb

@@ -11,7 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <exception>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -27,13 +30,37 @@ struct CampaignProgress {
 };
 using ProgressCallback = std::function<void(const CampaignProgress&)>;
 
+// The cases the store lacks, handed out one at a time (to threads, or to
+// MPI ranks: campaign/campaign_mpi.h), each record stored and kept as it
+// comes back. Thread-safe.
+class CaseLedger {
+public:
+    CaseLedger(const CampaignPlan& plan, const CaseStore& store, ProgressCallback progress);
+
+    int take();  // the next case to run, -1 when none is left (or after a fault)
+    void finish(int index, const std::string& record_text);
+    void fault(std::exception_ptr e);  // no case is handed out after it
+    // Runs cases on this thread until none is left.
+    void work(const CampaignPlan& plan);
+    // Every record in case order; rethrows a fault.
+    std::vector<nlohmann::json> release();
+
+private:
+    const CampaignPlan& plan_;
+    const CaseStore& store_;
+    ProgressCallback progress_;
+    std::mutex mutex_;
+    std::vector<nlohmann::json> records_;
+    std::vector<int> missing_;
+    size_t next_ = 0;
+    std::exception_ptr fault_;
+    CampaignProgress p_;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
 // Every record in case order; the cases the store lacks run on `threads`
 // threads and are stored as each finishes.
 std::vector<nlohmann::json> runCampaign(const CampaignPlan& plan, const CaseStore& store, int threads,
                                         const ProgressCallback& progress);
-
-// The indices of the cases the store lacks, and the records it has.
-std::vector<int> findMissingCases(const CampaignPlan& plan, const CaseStore& store,
-                                  std::vector<nlohmann::json>& records);
 
 }  // namespace tb

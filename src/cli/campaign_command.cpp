@@ -1,6 +1,9 @@
 #include "cli/commands.h"
 
 #include "campaign/campaign_runner.h"
+#ifdef TRAINBRIDGE_MPI
+#include "campaign/campaign_mpi.h"
+#endif
 #include "io/input_error.h"
 #include "output/campaign_outputs.h"
 
@@ -8,6 +11,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 namespace tb::cli {
@@ -26,37 +30,106 @@ void printProgress(const CampaignProgress& p) {
     const bool terminal = ::isatty(STDERR_FILENO);
     const int run = p.total - p.stored, tenth = std::max(1, run / 10);
     if (!terminal && p.done % tenth != 0 && left > 0) return;
-    std::fprintf(stderr, "%s  cases: %d of %d done (%d stored before), %d failed, %.3g per s, %.0f s left%s",
+    std::fprintf(stderr,
+                 "%s  cases: %d of %d done (%d stored before), %d failed, %.3g "
+                 "per s, %.0f s left%s",
                  terminal ? "\r" : "", p.stored + p.done, p.total, p.stored, p.failed, rate, eta,
                  terminal ? "   " : "\n");
 }
 
-void runCampaignCommand(const Options& o) {
-    const Campaign c = readCampaign(o.file);
-    std::cerr << "trainbridge campaign: " << c.file << " (" << c.name << ")\n  " << c.bridges.size()
-              << " bridge(s) x " << c.trains.size() << " train(s) x " << c.speeds_kmh.size() << " speeds from "
-              << c.speeds_kmh.front() << " to " << c.speeds_kmh.back() << " km/h = " << c.getCaseCount()
-              << " cases\n";
-    const CampaignPlan plan = prepareCampaign(c);
-    const std::vector<nlohmann::json> records = runCampaignCases(plan, o.output_dir, o.threads);
-    if (records.empty()) return;  // an MPI rank other than the first: it only ran cases
+void printHeader(const Campaign& c) {
+    std::cerr << "trainbridge campaign: " << c.file << " (" << c.name << ")\n  " << c.bridges.size() << " bridge(s) x "
+              << c.trains.size() << " train(s) x " << c.speeds_kmh.size() << " speeds from " << c.speeds_kmh.front()
+              << " to " << c.speeds_kmh.back() << " km/h = " << c.getCaseCount() << " cases\n";
+}
+
+void printBridges(const CampaignPlan& plan) {
+    for (size_t b = 0; b < plan.bridges.size(); ++b) {
+        const ModalBridge& m = plan.bridges[b].modal;
+        std::fprintf(stderr, "  %s: %d modes, %.4g to %.4g Hz, damping %.4g%%%s\n",
+                     plan.campaign.bridges[b].name.c_str(), m.getModeCount(), m.frequency_hz[0],
+                     m.frequency_hz[m.getModeCount() - 1], 100 * m.damping_ratio[0],
+                     plan.campaign.en1991_damping ? " (EN 1991-2 Table 6.6, eq. 6.13)" : "");
+    }
+}
+
+void writeAndReport(const CampaignPlan& plan, const std::vector<nlohmann::json>& records, const std::string& dir) {
+    std::cerr << "\n";
     const nlohmann::json summary = summariseCampaign(plan, records);
-    writeCampaignOutputs(plan, records, summary, o.output_dir);
+    writeCampaignOutputs(plan, records, summary, dir);
     const nlohmann::json& n = summary["cases"];
     std::cerr << "  " << n["ok"] << " cases ok, " << n["diverged"] << " diverged, " << n["failed"]
-              << " failed; results in " << o.output_dir << "/campaign.json and cases.csv\n";
+              << " failed; results in " << dir << "/campaign.json and cases.csv\n";
     for (const nlohmann::json& b : summary["bridges"]) {
         const nlohmann::json& g = b["governing"];
         if (g.is_null()) {
             std::cerr << "  " << b["name"].get<std::string>() << ": no case ran\n";
             continue;
         }
-        std::fprintf(stderr, "  %s: %s; governing: %s at %s, %s at %g km/h: %.4g against %.4g (%.0f%%)\n",
+        std::fprintf(stderr,
+                     "  %s: %s; governing: %s at %s, %s at %g km/h: %.4g against "
+                     "%.4g (%.0f%%)\n",
                      b["name"].get<std::string>().c_str(), b["passes"].get<bool>() ? "passes" : "FAILS",
                      g["check"].get<std::string>().c_str(), g["point"].get<std::string>().c_str(),
                      g["train"].get<std::string>().c_str(), g["speed_kmh"].get<double>(), g["value"].get<double>(),
                      g["limit"].get<double>(), 100 * g["utilisation"].get<double>());
     }
+}
+
+#ifdef TRAINBRIDGE_MPI
+// The same over MPI ranks: the first loads the bridges, dispatches, stores
+// and writes; bad input found on any rank ends every rank with exit 2, the
+// first alone saying why.
+void runCampaignOnMpiRanks(const Options& o) {
+    const MpiSession mpi;
+    const bool first = mpi.getRank() == 0;
+    auto quietUnlessFirst = [&](const auto& step) {
+        try {
+            return step();
+        } catch (const InputError&) {
+            if (first) throw;
+            throw CommandFailed{2};
+        }
+    };
+    const Campaign c = quietUnlessFirst([&] { return readCampaign(o.file); });
+    std::vector<std::string> texts;
+    std::optional<CaseStore> store;
+    int status = 0;
+    if (first) try {
+            printHeader(c);
+            std::cerr << "  " << mpi.getSize() << " MPI ranks\n";
+            nlohmann::json fmax = nlohmann::json::array();
+            for (size_t b = 0; b < c.bridges.size(); ++b) {
+                double f = 0;
+                texts.push_back(loadCampaignBridgeText(c, b, &f));
+                fmax.push_back(f);
+            }
+            texts.push_back(fmax.dump());
+            store.emplace(o.output_dir);
+        } catch (const InputError& e) {
+            std::cerr << "error: " << e.what() << "\n";
+            status = 2;
+        }
+    if (const int s = broadcastStatus(status)) throw CommandFailed{s};
+    texts = broadcastTexts(texts);
+    const std::vector<double> fmax = nlohmann::json::parse(texts.back()).get<std::vector<double>>();
+    texts.pop_back();
+    const CampaignPlan plan = quietUnlessFirst([&] { return planCampaign(c, texts, fmax); });
+    if (first) printBridges(plan);
+    const std::vector<nlohmann::json> records = runCampaignOnRanks(
+        mpi, plan, first ? &*store : nullptr, std::max(1, o.threads), first ? printProgress : nullptr);
+    if (first) writeAndReport(plan, records, o.output_dir);
+}
+#endif
+
+void runCampaignCommand(const Options& o) {
+#ifdef TRAINBRIDGE_MPI
+    if (isStartedByMpi()) return runCampaignOnMpiRanks(o);
+#endif
+    const Campaign c = readCampaign(o.file);
+    printHeader(c);
+    const CampaignPlan plan = prepareCampaign(c);
+    writeAndReport(plan, runCampaignCases(plan, o.output_dir, o.threads), o.output_dir);
 }
 
 }  // namespace
@@ -70,31 +143,27 @@ CampaignPlan prepareCampaign(const Campaign& c) {
         fmax.push_back(f);
     }
     CampaignPlan plan = planCampaign(c, texts, fmax);
-    for (size_t b = 0; b < plan.bridges.size(); ++b) {
-        const ModalBridge& m = plan.bridges[b].modal;
-        std::fprintf(stderr, "  %s: %d modes, %.4g to %.4g Hz, damping %.4g%%%s\n", c.bridges[b].name.c_str(),
-                     m.getModeCount(), m.frequency_hz[0], m.frequency_hz[m.getModeCount() - 1],
-                     100 * m.damping_ratio[0], c.en1991_damping ? " (EN 1991-2 Table 6.6, eq. 6.13)" : "");
-    }
+    printBridges(plan);
     return plan;
 }
 
 std::vector<nlohmann::json> runCampaignCases(const CampaignPlan& plan, const std::string& dir, int threads) {
     if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
     const CaseStore store(dir);
-    std::vector<nlohmann::json> records = runCampaign(plan, store, threads, printProgress);
-    std::cerr << "\n";
-    return records;
+    return runCampaign(plan, store, threads, printProgress);
 }
 
 void addCampaignCommand(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand(
-        "campaign", "Run a design-check campaign: bridges x trains x speeds (EN 1991-2 HSLM), envelopes and limits");
+    CLI::App* cmd = app.add_subcommand("campaign",
+                                       "Run a design-check campaign: bridges x trains x speeds (EN "
+                                       "1991-2 HSLM), envelopes and limits");
     auto o = std::make_shared<Options>();
     cmd->add_option("campaign", o->file, "Campaign file (TOML), e.g. bridge/sesia/campaign-hslm.toml")->required();
-    cmd->add_option("-o,--output", o->output_dir, "Output directory (default out/campaign); finished cases are "
-                                                  "kept in DIR/cases and reused when the campaign runs again");
-    cmd->add_option("-j,--jobs", o->threads, "Cases run at once (default: every core)")->check(CLI::Range(1, 1024));
+    cmd->add_option("-o,--output", o->output_dir,
+                    "Output directory (default out/campaign); finished cases are "
+                    "kept in DIR/cases and reused when the campaign runs again");
+    cmd->add_option("-j,--jobs", o->threads, "Cases run at once (default: every core; under mpirun, one per rank)")
+        ->check(CLI::Range(1, 1024));
     cmd->callback([o] { runCampaignCommand(*o); });
 }
 

@@ -1,9 +1,7 @@
 #include "cli/commands.h"
 
-#include "output/run_outputs.h"
-#include "output/sweep_outputs.h"
 #include "common/units.h"
-#include "scenario/scenario_bridge.h"
+#include "output/sweep_outputs.h"
 #include "scenario/scenario_track.h"
 #include "solvers/critical_speed.h"
 #include "vehicle/consist.h"
@@ -17,9 +15,12 @@ namespace {
 
 struct Options {
     std::string scenario, output_dir = "out/sweep", solver;
+    int threads = 0;                                    // 0: every core
     double from_kmh = 250, to_kmh = 400, step_kmh = 5;  // the study's Fig. 21
 };
 
+// A campaign of one train over one bridge: its cases run on every core and
+// are kept in DIR/cases, so a sweep stopped halfway resumes.
 void sweep(const Options& o) {
     Scenario s = readScenarioOrDefault(o.scenario);
     if (!o.solver.empty()) s.solver = *findNamed(kSolverNames, o.solver);  // checked by addSolverOption
@@ -32,55 +33,62 @@ void sweep(const Options& o) {
         std::cerr << "error: " << count << " speeds from --from-kmh, --to-kmh and --step-kmh; at most 1000\n";
         throw CommandFailed{2};
     }
-    const Train train = readTrain(s.train_file);
-    const ModalBridge bridge = loadScenarioBridge(s);
-    // One track for every speed: the profile and its approach for the fastest.
-    const double fastest_m_s = kmhToMs(o.from_kmh + (count - 1) * o.step_kmh);
-    if (s.irregularity.isOn() && s.findLine("approach_m") == 0)
-        s.run.placement.front_x0_m = -calcDefaultApproach_m(s.irregularity, fastest_m_s);
-    s.run.irregularity = makeScenarioIrregularity(s, train, bridge, fastest_m_s);
-    std::cerr << "trainbridge sweep: " << s.file << "\n  " << train.name << " over " << s.bridge_file
-              << ", " << getSolverName(s.solver) << " solver, " << count << " speeds from " << o.from_kmh << " to "
-              << o.from_kmh + (count - 1) * o.step_kmh << " km/h\n";
+    std::vector<double> speeds;
+    for (int k = 0; k < count; ++k) speeds.push_back(o.from_kmh + k * o.step_kmh);
+    std::cerr << "trainbridge sweep: " << s.file << "\n  " << s.train_file << " over " << s.bridge_file << ", "
+              << getSolverName(s.solver) << " solver, " << count << " speeds from " << speeds.front() << " to "
+              << speeds.back() << " km/h\n";
     std::cerr << "  track: " << describeIrregularity(s.irregularity) << "\n";
+    const CampaignPlan plan = prepareCampaign(makeSweepCampaign(s, speeds));
+    const std::vector<nlohmann::json> records = runCampaignCases(plan, o.output_dir, o.threads);
+    std::cerr << "\n";
     std::vector<nlohmann::json> summaries;
-    for (int k = 0; k < count; ++k) {
-        const double speed_kmh = o.from_kmh + k * o.step_kmh;
-        s.run.placement.speed_m_s = kmhToMs(speed_kmh);
-        const Results r = runScenarioSolver(s, s.solver, train, bridge, "sweep");
-        summaries.push_back(summariseRun(r, calcBridgeHistories(r, bridge, s.output), s.output));
-        const std::string& point = s.output.points.front();
-        std::fprintf(stderr, "\r  %6.1f km/h: %s %.4g mm (%.2f s)\n", speed_kmh, point.c_str(),
+    const std::string& point = s.output.points.front();
+    for (size_t k = 0; k < records.size(); ++k) {
+        if (records[k]["status"] != "ok") {
+            std::cerr << "trainbridge sweep: " << speeds[k] << " km/h " << records[k]["status"].get<std::string>()
+                      << ": " << records[k]["reason"].get<std::string>()
+                      << "; sweep.json not written (the speeds that ran are kept in " << o.output_dir << "/cases)\n";
+            throw CommandFailed{3};
+        }
+        summaries.push_back(records[k]["summary"]);
+        std::fprintf(stderr, "  %6.1f km/h: %s %.4g mm (%.2f s)\n", speeds[k], point.c_str(),
                      1e3 * summaries.back()["points"][point]["max_abs_displacement_m"].get<double>(),
-                     r.wall_time_s);
+                     summaries.back()["wall_time_s"].get<double>());
     }
+    const Train& train = plan.trains.front().train;
+    const ModalBridge& bridge = plan.bridges.front().modal;
     const double l0 = findRegularSpacing(train);
     const nlohmann::json j = summariseSweep(
         summaries, s.output.points.front(), bridge, l0,
         findCriticalSpeeds(l0, bridge, kmhToMs(o.from_kmh), kmhToMs(o.from_kmh + (count - 1) * o.step_kmh)));
     writeSweepOutputs(j, o.output_dir);
     std::cerr << "  largest " << j["resonance"]["point"].get<std::string>() << " displacement at "
-              << j["resonance"]["speed_kmh"].get<double>() << " km/h; results in " << o.output_dir
-              << "/sweep.json\n";
+              << j["resonance"]["speed_kmh"].get<double>() << " km/h; results in " << o.output_dir << "/sweep.json\n";
     // The study's eq. (14) beside the sweep's own resonance.
     std::fprintf(stderr, "  critical speeds v = l0 f / i (eq. 14, l0 = %.4g m) in the range:\n", l0);
     for (const nlohmann::json& c : j["critical_speeds"])
         std::fprintf(stderr, "    %6.1f km/h: mode %d (%s) at %.3f Hz, i = %d\n", c["speed_kmh"].get<double>(),
-                     c["mode"].get<int>(), c["description"].get<std::string>().c_str(),
-                     c["frequency_hz"].get<double>(), c["i"].get<int>());
+                     c["mode"].get<int>(), c["description"].get<std::string>().c_str(), c["frequency_hz"].get<double>(),
+                     c["i"].get<int>());
 }
 
 }  // namespace
 
 void addSweepCommand(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand(
-        "sweep", "Run a scenario over a range of speeds: peak responses and the resonance speed (Fig. 21)");
+    CLI::App* cmd = app.add_subcommand("sweep",
+                                       "Run a scenario over a range of speeds: peak responses and the "
+                                       "resonance speed (Fig. 21)");
     auto o = std::make_shared<Options>();
     cmd->add_option("scenario", o->scenario, "Scenario file (TOML); without one, the embedded default");
     cmd->add_option("--from-kmh", o->from_kmh, "First speed (default 250)")->check(CLI::PositiveNumber);
     cmd->add_option("--to-kmh", o->to_kmh, "Last speed (default 400)")->check(CLI::PositiveNumber);
     cmd->add_option("--step-kmh", o->step_kmh, "Speed step (default 5)")->check(CLI::PositiveNumber);
     addSolverOption(*cmd, o->solver);
+    cmd->add_option("-j,--jobs", o->threads,
+                    "Speeds run at once (default: every core); finished speeds are kept "
+                    "in DIR/cases and reused by the same sweep")
+        ->check(CLI::Range(1, 1024));
     cmd->add_option("-o,--output", o->output_dir, "Output directory (default out/sweep)");
     cmd->callback([o] { sweep(*o); });
 }

@@ -1,0 +1,120 @@
+#include "campaign/campaign_mpi.h"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <stdexcept>
+#include <thread>
+
+namespace tb {
+namespace {
+
+enum Tag { kRequest = 1, kResult = 2, kCase = 3 };
+
+std::string receiveText(int source, int tag, MPI_Status* status) {
+    MPI_Status probe;
+    MPI_Probe(source, tag, MPI_COMM_WORLD, &probe);
+    int size = 0;
+    MPI_Get_count(&probe, MPI_CHAR, &size);
+    std::string text(size, '\0');
+    MPI_Recv(text.data(), size, MPI_CHAR, probe.MPI_SOURCE, probe.MPI_TAG, MPI_COMM_WORLD, status);
+    return text;
+}
+
+void sendText(const std::string& text, int destination, int tag) {
+    MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, destination, tag, MPI_COMM_WORLD);
+}
+
+// The first rank: hands out cases to the ranks that ask and stores what they
+// send back, while its own threads take cases from the same ledger.
+std::vector<nlohmann::json> dispatch(const MpiSession& mpi, const CampaignPlan& plan, const CaseStore& store,
+                                     int threads, const ProgressCallback& progress) {
+    CaseLedger ledger(plan, store, progress);
+    std::vector<std::thread> pool;
+    for (int k = 0; k < threads; ++k) pool.emplace_back([&] { ledger.work(plan); });
+    for (int running = mpi.getSize() - 1; running > 0;) {
+        int waiting = 0;
+        MPI_Status status;
+        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
+        if (!waiting) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            continue;
+        }
+        const std::string text = receiveText(status.MPI_SOURCE, status.MPI_TAG, &status);
+        if (status.MPI_TAG == kResult) {
+            const size_t end = text.find('\n');  // "INDEX\nRECORD"
+            try {
+                ledger.finish(std::stoi(text.substr(0, end)), text.substr(end + 1));
+            } catch (...) {
+                ledger.fault(std::current_exception());
+            }
+        }
+        const int next = ledger.take();
+        MPI_Send(&next, 1, MPI_INT, status.MPI_SOURCE, kCase, MPI_COMM_WORLD);
+        if (next < 0) --running;
+    }
+    for (std::thread& t : pool) t.join();
+    return ledger.release();
+}
+
+// Any other rank: asks for a case, runs it, sends its record with the next
+// request.
+void serve(const CampaignPlan& plan) {
+    std::string result;
+    for (;;) {
+        sendText(result, 0, result.empty() ? kRequest : kResult);
+        int next = -1;
+        MPI_Recv(&next, 1, MPI_INT, 0, kCase, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        if (next < 0) return;
+        result = std::to_string(next) + "\n" + runCampaignCase(plan, next);
+    }
+}
+
+}  // namespace
+
+bool isStartedByMpi() {
+    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
+        if (std::getenv(v)) return true;
+    return false;
+}
+
+MpiSession::MpiSession() {
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    if (provided < MPI_THREAD_FUNNELED) throw std::runtime_error("MPI does not allow threads beside its calls");
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+int broadcastStatus(int status) {
+    MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    return status;
+}
+
+std::vector<std::string> broadcastTexts(const std::vector<std::string>& texts) {
+    int count = texts.size();
+    MPI_Bcast(&count, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    std::vector<std::string> out(count);
+    for (int k = 0; k < count; ++k) {
+        unsigned long long size = k < static_cast<int>(texts.size()) ? texts[k].size() : 0;
+        MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+        out[k] = k < static_cast<int>(texts.size()) ? texts[k] : std::string(size, '\0');
+        // In pieces: MPI counts are ints.
+        constexpr unsigned long long kPiece = 1ull << 30;
+        for (unsigned long long at = 0; at < size; at += kPiece)
+            MPI_Bcast(out[k].data() + at, static_cast<int>(std::min(kPiece, size - at)), MPI_CHAR, 0, MPI_COMM_WORLD);
+    }
+    return out;
+}
+
+std::vector<nlohmann::json> runCampaignOnRanks(const MpiSession& mpi, const CampaignPlan& plan, const CaseStore* store,
+                                               int threads, const ProgressCallback& progress) {
+    if (mpi.getRank() == 0) return dispatch(mpi, plan, *store, threads, progress);
+    serve(plan);
+    return {};
+}
+
+}  // namespace tb
