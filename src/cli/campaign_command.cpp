@@ -37,6 +37,15 @@ void printProgress(const CampaignProgress& p) {
                  terminal ? "   " : "\n");
 }
 
+// After the last case: how fast they ran (what tools/bench/campaign reads).
+void printRate(const CampaignProgress& last) {
+    if (last.done == 0)
+        std::cerr << "  every case was stored already\n";
+    else
+        std::fprintf(stderr, "\n  ran %d cases in %.3f s: %.4g cases per s\n", last.done, last.elapsed_s,
+                     last.done / last.elapsed_s);
+}
+
 void printHeader(const Campaign& c) {
     std::cerr << "trainbridge campaign: " << c.file << " (" << c.name << ")\n  " << c.bridges.size() << " bridge(s) x "
               << c.trains.size() << " train(s) x " << c.speeds_kmh.size() << " speeds from " << c.speeds_kmh.front()
@@ -54,7 +63,6 @@ void printBridges(const CampaignPlan& plan) {
 }
 
 void writeAndReport(const CampaignPlan& plan, const std::vector<nlohmann::json>& records, const std::string& dir) {
-    std::cerr << "\n";
     const nlohmann::json summary = summariseCampaign(plan, records);
     writeCampaignOutputs(plan, records, summary, dir);
     const nlohmann::json& n = summary["cases"];
@@ -116,8 +124,11 @@ void runCampaignOnMpiRanks(const Options& o) {
     texts.pop_back();
     const CampaignPlan plan = quietUnlessFirst([&] { return planCampaign(c, texts, fmax); });
     if (first) printBridges(plan);
-    const std::vector<nlohmann::json> records = runCampaignOnRanks(
-        mpi, plan, first ? &*store : nullptr, std::max(1, o.threads), first ? printProgress : nullptr);
+    CampaignProgress last;
+    const std::vector<nlohmann::json> records =
+        runCampaignOnRanks(mpi, plan, first ? &*store : nullptr, std::max(1, o.threads),
+                           [&last](const CampaignProgress& p) { printProgress(last = p); });
+    if (first) printRate(last);
     if (first) writeAndReport(plan, records, o.output_dir);
 }
 #endif
@@ -150,7 +161,11 @@ CampaignPlan prepareCampaign(const Campaign& c) {
 std::vector<nlohmann::json> runCampaignCases(const CampaignPlan& plan, const std::string& dir, int threads) {
     if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
     const CaseStore store(dir);
-    return runCampaign(plan, store, threads, printProgress);
+    CampaignProgress last;
+    std::vector<nlohmann::json> records =
+        runCampaign(plan, store, threads, [&last](const CampaignProgress& p) { printProgress(last = p); });
+    printRate(last);
+    return records;
 }
 
 void addCampaignCommand(CLI::App& app) {

@@ -41,7 +41,6 @@ void sweep(const Options& o) {
     std::cerr << "  track: " << describeIrregularity(s.irregularity) << "\n";
     const CampaignPlan plan = prepareCampaign(makeSweepCampaign(s, speeds));
     const std::vector<nlohmann::json> records = runCampaignCases(plan, o.output_dir, o.threads);
-    std::cerr << "\n";
     std::vector<nlohmann::json> summaries;
     const std::string& point = s.output.points.front();
     for (size_t k = 0; k < records.size(); ++k) {
