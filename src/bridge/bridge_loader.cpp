@@ -6,25 +6,14 @@
 #include "bridge/viaduct_modal_bridge.h"
 #include "bridge/viaduct_model.h"
 #include "bridge/viaduct_modes.h"
+#include "common/hash.h"
 #include "io/input_error.h"
 
-#include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
 namespace tb {
-namespace {
-
-// FNV-1a: a stable 64-bit digest of the model and the request.
-std::uint64_t digest(const std::string& text) {
-    std::uint64_t h = 1469598103934665603ULL;
-    for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-    return h;
-}
-
-}  // namespace
 
 ModalBridge loadModalBridge(const std::string& path, const ModeRequest& request,
                             const std::string& cache_dir, bool* rebuilt) {
@@ -44,11 +33,8 @@ ModalBridge loadModalBridge(const std::string& path, const ModeRequest& request,
 
     std::ifstream in(path);
     const std::string text((std::istreambuf_iterator<char>(in)), {});
-    char key[17];
-    std::snprintf(key, sizeof key, "%016llx",
-                  static_cast<unsigned long long>(digest(
-                      text + "|" + std::to_string(request.count) + "|" +
-                      std::to_string(request.fmax_hz) + "|modal-file-1")));
+    const std::string key = hashText(text + "|" + std::to_string(request.count) + "|" +
+                                     std::to_string(request.fmax_hz) + "|modal-file-1");
     const std::string cached = cache_dir + "/" + std::filesystem::path(path).stem().string() +
                                "-" + key + ".json";
     if (std::filesystem::exists(cached)) return readModalFile(cached);

@@ -38,8 +38,7 @@ struct CampaignTrain {
 
 struct Campaign {
     std::string file, name;
-    Scenario base;
-    std::string base_text;  // the base scenario's file, part of every case's key
+    Scenario base;  // its text is part of every case's key
     std::vector<CampaignBridge> bridges;
     std::vector<CampaignTrain> trains;
     std::vector<double> speeds_kmh;  // ascending
@@ -54,6 +53,12 @@ struct Campaign {
 
     int getCaseCount() const { return bridges.size() * trains.size() * speeds_kmh.size(); }
 };
+
+// The speeds from `from` to `to` (included, to 1e-9 of a step) by `step`,
+// and their count; at most kMaxSpeeds in a campaign.
+inline constexpr int kMaxSpeeds = 10000;
+double countSpeeds(double from_kmh, double to_kmh, double step_kmh);
+std::vector<double> makeSpeeds(double from_kmh, double to_kmh, double step_kmh);
 
 // The HSLM-A trains of EN 1991-2 (A1 ... A10) as shipped: vehicles/hslm_a1.toml ...
 std::string findHslmTrainFile(int number);

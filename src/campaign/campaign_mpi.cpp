@@ -10,7 +10,7 @@
 namespace tb {
 namespace {
 
-enum Tag { kRequest = 1, kResult = 2, kCase = 3 };
+enum Tag { kRequest = 1, kResult = 2, kCase = 3, kFault = 4 };
 
 std::string receiveText(int source, int tag, MPI_Status* status) {
     MPI_Status probe;
@@ -31,35 +31,41 @@ void sendText(const std::string& text, int destination, int tag) {
 std::vector<nlohmann::json> dispatch(const MpiSession& mpi, const CampaignPlan& plan, const CaseStore& store,
                                      int threads, const ProgressCallback& progress) {
     CaseLedger ledger(plan, store, progress);
-    std::vector<std::thread> pool;
-    for (int k = 0; k < threads; ++k) pool.emplace_back([&] { ledger.work(plan); });
-    for (int running = mpi.getSize() - 1; running > 0;) {
-        int waiting = 0;
-        MPI_Status status;
-        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
-        if (!waiting) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(1));
-            continue;
-        }
-        const std::string text = receiveText(status.MPI_SOURCE, status.MPI_TAG, &status);
-        if (status.MPI_TAG == kResult) {
-            const size_t end = text.find('\n');  // "INDEX\nRECORD"
-            try {
-                ledger.finish(std::stoi(text.substr(0, end)), text.substr(end + 1));
-            } catch (...) {
-                ledger.fault(std::current_exception());
+    {
+        const WorkerThreads pool(ledger, threads);
+        for (int running = mpi.getSize() - 1; running > 0;) {
+            int waiting = 0;
+            MPI_Status status;
+            MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
+            if (!waiting) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                continue;
             }
+            const std::string text = receiveText(status.MPI_SOURCE, status.MPI_TAG, &status);
+            if (status.MPI_TAG == kFault) {  // that rank has stopped
+                ledger.fault(std::make_exception_ptr(
+                    std::runtime_error("rank " + std::to_string(status.MPI_SOURCE) + ": " + text)));
+                --running;
+                continue;
+            }
+            if (status.MPI_TAG == kResult) {
+                const size_t end = text.find('\n');  // "INDEX\nRECORD"
+                try {
+                    ledger.finish(std::stoi(text.substr(0, end)), text.substr(end + 1));
+                } catch (...) {
+                    ledger.fault(std::current_exception());
+                }
+            }
+            const int next = ledger.take();
+            MPI_Send(&next, 1, MPI_INT, status.MPI_SOURCE, kCase, MPI_COMM_WORLD);
+            if (next < 0) --running;
         }
-        const int next = ledger.take();
-        MPI_Send(&next, 1, MPI_INT, status.MPI_SOURCE, kCase, MPI_COMM_WORLD);
-        if (next < 0) --running;
-    }
-    for (std::thread& t : pool) t.join();
+    }  // the threads join here
     return ledger.release();
 }
 
 // Any other rank: asks for a case, runs it, sends its record with the next
-// request.
+// request; a fault it cannot record is sent instead, and it stops.
 void serve(const CampaignPlan& plan) {
     std::string result;
     for (;;) {
@@ -67,7 +73,15 @@ void serve(const CampaignPlan& plan) {
         int next = -1;
         MPI_Recv(&next, 1, MPI_INT, 0, kCase, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         if (next < 0) return;
-        result = std::to_string(next) + "\n" + runCampaignCase(plan, next);
+        try {
+            result = std::to_string(next) + "\n" + runCampaignCase(plan, next);
+        } catch (const std::exception& e) {
+            sendText(e.what(), 0, kFault);
+            return;
+        } catch (...) {
+            sendText("a fault that is no std::exception", 0, kFault);
+            return;
+        }
     }
 }
 
@@ -88,6 +102,12 @@ MpiSession::MpiSession() {
 }
 
 MpiSession::~MpiSession() { MPI_Finalize(); }
+
+int agreeOnStatus(int status) {
+    int worst = 0;
+    MPI_Allreduce(&status, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    return worst;
+}
 
 int broadcastStatus(int status) {
     MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);

@@ -32,9 +32,10 @@ private:
     int rank_ = 0, size_ = 1;
 };
 
-// The first rank's status (0: go on, else the exit code every rank ends
-// with) and texts, on every rank.
+// The first rank's status, and the largest over the ranks, on every rank.
 int broadcastStatus(int status);
+int agreeOnStatus(int status);
+// The first rank's texts on every rank.
 std::vector<std::string> broadcastTexts(const std::vector<std::string>& texts);
 
 // The first rank: every record in case order (the store is used there

@@ -1,12 +1,16 @@
 #include "campaign/campaign_plan.h"
 
+#include "bridge/bridge_file.h"
 #include "bridge/bridge_loader.h"
+#include "common/hash.h"
 #include "common/units.h"
 #include "io/input_error.h"
+#include "scenario/default_scenario.h"
 #include "scenario/scenario_bridge.h"
 #include "scenario/scenario_track.h"
+#include "solvers/critical_speed.h"
 
-#include <cstdint>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -38,29 +42,41 @@ Scenario makeBridgeScenario(const Campaign& c, const CampaignBridge& b) {
 
 }  // namespace
 
-std::string hashText(const std::string& text) {
-    std::uint64_t h = 14695981039346656037ull;
-    for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-    return hex;
-}
-
 std::string loadCampaignBridgeText(const Campaign& c, int index, double* fmax_hz) {
     const CampaignBridge& cb = c.bridges[index];
     Scenario s = makeBridgeScenario(c, cb);
     double cutoff = 0;
     if (c.en1991_modes) {
-        // n0 and n3 first, then every mode up to the cutoff.
+        // n0 is the fundamental vertical mode (the first point's dominant
+        // one), found among the modes up to at least 30 Hz; n3 the third.
+        auto findCutoff = [&](const ModalBridge& b) {
+            const int n0 = findDominantMode(b, b.findOutput(cb.output.points.front()));
+            Eigen::VectorXd f = b.frequency_hz.head(std::min(3, b.getModeCount()));
+            f[0] = b.frequency_hz[n0];
+            return calcModeCutoff_hz(f);
+        };
         ModeRequest first;
         first.count = 3;
-        const ModalBridge probe = loadModalBridge(cb.file, first, s.cache_dir);
-        cutoff = calcModeCutoff_hz(probe.frequency_hz);
         s.modes = ModeRequest{};
+        s.modes.fmax_hz = calcModeCutoff_hz(loadModalBridge(cb.file, first, s.cache_dir).frequency_hz);
+        ModalBridge b = loadModalBridge(cb.file, s.modes, s.cache_dir);
+        if (!b.lookupOutput(cb.output.points.front()))
+            throw InputError(c.file, s.findLine("output.points"),
+                             "[[bridges]] points: the bridge " + cb.file + " has no output '" +
+                                 cb.output.points.front() + "'");
+        cutoff = std::max(s.modes.fmax_hz, findCutoff(b));
         s.modes.fmax_hz = cutoff;
+        // A file that carries its own modes must reach the cutoff: a model is solved up to it.
+        const double highest = b.frequency_hz[b.getModeCount() - 1];
+        if (findBridgeFileKind(cb.file) != BridgeFileKind::CompositeViaduct && highest < cutoff) {
+            char what[200];
+            std::snprintf(what, sizeof what, ": its modes stop at %.4g Hz, below EN's %.4g Hz (max(30 Hz, 1.5 n0, n3))",
+                          highest, cutoff);
+            throw InputError(c.file, cb.line,
+                             "[[bridges]] " + cb.name + what + ": give the file more modes, or modes = N");
+        }
     }
-    if (c.en1991_damping)
-        s.damping_ratio = {calcTable66DampingRatio(cb.type, cb.span_m) + calcInteractionDampingRatio(cb.span_m)};
+    if (c.en1991_damping) s.damping_ratio = {calcTable66DampingRatio(cb.type, cb.span_m)};
     if (fmax_hz) *fmax_hz = cutoff;
     return formatModalText(loadScenarioBridge(s));
 }
@@ -74,6 +90,9 @@ CampaignPlan planCampaign(Campaign c, const std::vector<std::string>& bridge_tex
         p.modal = parseModalText(bridge_texts[b], c.bridges[b].file);
         p.scenario = makeBridgeScenario(c, c.bridges[b]);
         p.fmax_hz = fmax_hz[b];
+        p.interaction_damping_ratio = c.en1991_damping ? calcInteractionDampingRatio(c.bridges[b].span_m) : 0;
+        p.moving_load_modal = p.modal;
+        p.moving_load_modal.damping_ratio.array() += p.interaction_damping_ratio;
         if (p.scenario.irregularity.isOn() && c.base.findLine("approach_m") == 0)
             p.scenario.run.placement.front_x0_m = -calcDefaultApproach_m(p.scenario.irregularity, fastest_m_s);
         plan.bridges.push_back(std::move(p));
@@ -105,7 +124,10 @@ CampaignPlan planCampaign(Campaign c, const std::vector<std::string>& bridge_tex
                     ? nullptr
                     : makeScenarioIrregularity(plan.bridges[b].scenario, t.train, plan.bridges[b].modal, fastest_m_s));
 
-    const std::string settings_hash = hashText(c.base_text);
+    // A measured profile's samples, and the fastest speed the profiles and the approach are made for.
+    const std::string settings_hash =
+        hashText(c.base.text + (c.base.irregularity.profile_file.empty() ? "" : readText(c.base.irregularity.profile_file)));
+    const bool irregular = c.base.irregularity.isOn();
     for (size_t b = 0; b < c.bridges.size(); ++b) {
         const std::string modes_hash = hashText(bridge_texts[b]);
         const OutputSettings& o = c.bridges[b].output;
@@ -127,7 +149,12 @@ CampaignPlan planCampaign(Campaign c, const std::vector<std::string>& bridge_tex
                                 {"train_inputs", plan.trains[t].inputs_hash},
                                 {"solver", getSolverName(plan.trains[t].solver)},
                                 {"speed_kmh", v},
+                                {"interaction_damping_ratio",
+                                 plan.trains[t].solver == SolverKind::MovingLoad
+                                     ? plan.bridges[b].interaction_damping_ratio : 0.0},
                                 {"run_settings", settings_hash},
+                                {"fastest_kmh", irregular ? nlohmann::json(c.speeds_kmh.back()) : nlohmann::json()},
+                                {"program", kProgramVersion},
                                 {"outputs", outputs}};
                 k.key = hashText(k.definition.dump());
                 plan.cases.push_back(std::move(k));

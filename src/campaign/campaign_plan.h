@@ -28,9 +28,17 @@ struct CampaignCase {
 };
 
 struct PlannedBridge {
-    ModalBridge modal;   // modes and damping as every case uses them
+    ModalBridge modal;   // modes and damping as the cases with vehicles use them
+    // The moving-load cases': with EN's damping on a short span, plus eq.
+    // (6.13)'s interaction damping, which stands in for the vehicles they lack.
+    ModalBridge moving_load_modal;
+    double interaction_damping_ratio = 0;
     Scenario scenario;   // the base, with this bridge and its outputs
     double fmax_hz = 0;  // EN's cutoff, 0 when the modes were given
+
+    const ModalBridge& getModal(SolverKind solver) const {
+        return solver == SolverKind::MovingLoad ? moving_load_modal : modal;
+    }
 };
 
 struct PlannedTrain {
@@ -50,7 +58,8 @@ struct CampaignPlan {
     std::vector<CampaignCase> cases;
 };
 
-// The bridge's modes as the campaign asks for them, as a modal file's text
+// The bridge's modes as the campaign asks for them (Table 6.6's damping,
+// without eq. 6.13's), as a modal file's text
 // (bridge/modal_bridge.h): the expensive step, done once and shared as text,
 // bit for bit. InputError names the campaign's line for an output the
 // bridge lacks; fmax_hz gets EN's cutoff (0 when the modes were given).
@@ -60,8 +69,5 @@ std::string loadCampaignBridgeText(const Campaign& c, int bridge, double* fmax_h
 // solvers, outputs checked, the cases listed. InputError before any case runs.
 CampaignPlan planCampaign(Campaign c, const std::vector<std::string>& bridge_texts,
                           const std::vector<double>& fmax_hz);
-
-// FNV-1a, 64 bits, as 16 hex digits: stable across builds and machines.
-std::string hashText(const std::string& text);
 
 }  // namespace tb

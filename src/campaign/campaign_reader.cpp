@@ -12,7 +12,6 @@ namespace tb {
 namespace {
 
 constexpr const char* kEn1991Rule = "en1991-2";
-constexpr int kMaxSpeeds = 10000;
 
 class CampaignReader : public TomlReader {
 public:
@@ -75,17 +74,8 @@ private:
     std::filesystem::path dir_ = std::filesystem::path(getPath()).parent_path();
 };
 
-std::string readScenarioText(const Scenario& s) {
-    if (s.file == kDefaultScenarioPath) return kDefaultScenarioText;
-    std::ifstream in(s.file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 void CampaignReader::readRunSettings(const toml::table& root, Campaign& c) const {
     c.base = root.get("scenario") ? readScenario(findPath(root, "scenario", "the campaign")) : readDefaultScenario();
-    c.base_text = readScenarioText(c.base);
     // The base's own irregularity is made per train, as in a sweep; its
     // bridge and train are the campaign's.
     if (const toml::node* d = root.get("damping")) {
@@ -151,7 +141,8 @@ void CampaignReader::readBridges(const toml::table& root, Campaign& c) const {
         b.track = getNamed(t, "track", TrackType::Ballasted, kTrackTypeNames, where);
         b.output = c.base.output;
         b.output.points = getNames(t, "points", c.base.output.points, where);
-        if (b.output.points.empty()) fail(t.get("points"), where + ".points: name at least one output point");
+        if (b.output.points.empty())
+            fail(t.get("points") ? t.get("points") : &t, where + ".points: name at least one output point");
         b.output.strains = getNames(t, "strains", {}, where);
         b.output.studs = getNames(t, "studs", {}, where);
         b.output.spectrum_point.clear();
@@ -221,11 +212,11 @@ void CampaignReader::readSpeeds(const toml::table& root, Campaign& c) const {
     const double step = requirePositive(s, "step_kmh", "[speeds]");
     if (to < from) fail(s.get("to_kmh"), "[speeds] to_kmh = " + std::to_string(to) + " is below from_kmh = " +
                                              std::to_string(from) + ": an empty range");
-    const double count = std::floor((to - from) / step + 1e-9) + 1;
+    const double count = countSpeeds(from, to, step);
     if (count > kMaxSpeeds)
         fail(s.get("step_kmh"), "[speeds]: " + std::to_string(static_cast<long>(count)) + " speeds; at most " +
                                     std::to_string(kMaxSpeeds));
-    for (int k = 0; k < static_cast<int>(count); ++k) c.speeds_kmh.push_back(from + k * step);
+    c.speeds_kmh = makeSpeeds(from, to, step);
 }
 
 Campaign CampaignReader::read() {
@@ -245,6 +236,17 @@ Campaign CampaignReader::read() {
 
 }  // namespace
 
+double countSpeeds(double from_kmh, double to_kmh, double step_kmh) {
+    return std::floor((to_kmh - from_kmh) / step_kmh + 1e-9) + 1;
+}
+
+std::vector<double> makeSpeeds(double from_kmh, double to_kmh, double step_kmh) {
+    std::vector<double> v;
+    for (int k = 0; k < static_cast<int>(countSpeeds(from_kmh, to_kmh, step_kmh)); ++k)
+        v.push_back(from_kmh + k * step_kmh);
+    return v;
+}
+
 std::string findHslmTrainFile(int number) {
     return std::string(kShippedVehiclesDir) + "/hslm_a" + std::to_string(number) + ".toml";
 }
@@ -256,7 +258,6 @@ Campaign makeSweepCampaign(const Scenario& s, const std::vector<double>& speeds_
     c.file = s.file;
     c.name = "sweep";
     c.base = s;
-    c.base_text = readScenarioText(s);
     c.en1991_damping = c.en1991_modes = false;
     CampaignBridge b;
     b.file = s.bridge_file;

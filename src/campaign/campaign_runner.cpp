@@ -6,10 +6,25 @@
 #include "scenario/scenario_run.h"
 
 #include <chrono>
+#include <cmath>
 #include <mutex>
 #include <thread>
 
 namespace tb {
+
+namespace {
+
+// The first output peak that is not a finite number, empty if none.
+std::string findNonFinitePeak(const nlohmann::json& summary) {
+    for (const char* group : {"points", "strains", "studs"})
+        for (const auto& [name, fields] : summary[group].items())
+            for (const auto& [field, value] : fields.items())
+                if (value.is_null() || (value.is_number() && !std::isfinite(value.get<double>())))
+                    return name + " " + field;
+    return "";
+}
+
+}  // namespace
 
 std::string runCampaignCase(const CampaignPlan& plan, int index) {
     const CampaignCase& k = plan.cases[index];
@@ -21,19 +36,31 @@ std::string runCampaignCase(const CampaignPlan& plan, int index) {
     s.run.irregularity = plan.irregularity[k.bridge][k.train];
     nlohmann::json record = {{"definition", k.definition}};
     try {
-        const Results r = runScenario(s, s.solver, t.train, b.modal);
-        record["summary"] = summariseRun(r, calcBridgeHistories(r, b.modal, s.output), s.output);
-        record["status"] = "ok";
+        const ModalBridge& modal = b.getModal(t.solver);
+        const Results r = runScenario(s, s.solver, t.train, modal);
+        nlohmann::json summary = summariseRun(r, calcBridgeHistories(r, modal, s.output), s.output);
+        const std::string bad = findNonFinitePeak(summary);
+        if (bad.empty()) {
+            record["summary"] = std::move(summary);
+            record["status"] = "ok";
+        } else {
+            record["status"] = "diverged";
+            record["reason"] = "the peak of " + bad + " is not a finite number";
+        }
     } catch (const SimulationDiverged& e) {
         record["status"] = "diverged";
         record["reason"] = e.what();
-    } catch (const std::exception& e) {
-        // Bad settings for this one case, or a fault: recorded with its
-        // reason, so that one case does not end a campaign of thousands.
+    } catch (const InputError& e) {
+        // Settings this one case cannot use: the same on every rerun.
         record["status"] = "failed";
         record["reason"] = e.what();
+    } catch (const std::exception& e) {
+        // A fault (memory, a bug): recorded, so that one case does not end a
+        // campaign of thousands, but not stored, so that a rerun tries again.
+        record["status"] = kUnstoredStatus;
+        record["reason"] = e.what();
     }
-    return record.dump() + "\n";
+    return record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 CaseLedger::CaseLedger(const CampaignPlan& plan, const CaseStore& store, ProgressCallback progress)
@@ -55,8 +82,8 @@ int CaseLedger::take() {
 }
 
 void CaseLedger::finish(int index, const std::string& record_text) {
-    store_.store(plan_.cases[index], record_text);
     nlohmann::json record = nlohmann::json::parse(record_text);
+    if (record["status"] != kUnstoredStatus) store_.store(plan_.cases[index], record_text);
     std::lock_guard<std::mutex> lock(mutex_);
     ++p_.done;
     if (record["status"] != "ok") ++p_.failed;
@@ -70,14 +97,26 @@ void CaseLedger::fault(std::exception_ptr e) {
     if (!fault_) fault_ = e;
 }
 
-void CaseLedger::work(const CampaignPlan& plan) {
+void CaseLedger::work() {
     try {
-        for (int i; (i = take()) >= 0;) finish(i, runCampaignCase(plan, i));
+        for (int i; (i = take()) >= 0;) finish(i, runCampaignCase(plan_, i));
     } catch (...) {
         // A store that cannot be written ends the campaign once the running cases
         // end.
         fault(std::current_exception());
     }
+}
+
+WorkerThreads::WorkerThreads(CaseLedger& ledger, int count) {
+    try {
+        for (int k = 0; k < count; ++k) threads_.emplace_back([&ledger] { ledger.work(); });
+    } catch (...) {
+        ledger.fault(std::current_exception());  // the running threads end at their next case
+    }
+}
+
+WorkerThreads::~WorkerThreads() {
+    for (std::thread& t : threads_) t.join();
 }
 
 std::vector<nlohmann::json> CaseLedger::release() {
@@ -88,10 +127,10 @@ std::vector<nlohmann::json> CaseLedger::release() {
 std::vector<nlohmann::json> runCampaign(const CampaignPlan& plan, const CaseStore& store, int threads,
                                         const ProgressCallback& progress) {
     CaseLedger ledger(plan, store, progress);
-    std::vector<std::thread> pool;
-    for (int k = 1; k < threads; ++k) pool.emplace_back([&] { ledger.work(plan); });
-    ledger.work(plan);
-    for (std::thread& t : pool) t.join();
+    {
+        const WorkerThreads pool(ledger, threads - 1);
+        ledger.work();
+    }
     return ledger.release();
 }
 

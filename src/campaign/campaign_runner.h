@@ -15,12 +15,15 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <thread>
 #include <string>
 #include <vector>
 
 namespace tb {
 
-// One case's record, as text.
+// One case's record, as text. A case that fails by a fault rather than by
+// its inputs (memory, a bug) has this status: counted, not stored.
+inline constexpr const char* kUnstoredStatus = "error";
 std::string runCampaignCase(const CampaignPlan& plan, int index);
 
 struct CampaignProgress {
@@ -41,7 +44,7 @@ public:
     void finish(int index, const std::string& record_text);
     void fault(std::exception_ptr e);  // no case is handed out after it
     // Runs cases on this thread until none is left.
-    void work(const CampaignPlan& plan);
+    void work();
     // Every record in case order; rethrows a fault.
     std::vector<nlohmann::json> release();
 
@@ -56,6 +59,18 @@ private:
     std::exception_ptr fault_;
     CampaignProgress p_;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// Threads that each run the ledger's cases, joined when it goes.
+class WorkerThreads {
+public:
+    WorkerThreads(CaseLedger& ledger, int count);
+    ~WorkerThreads();
+    WorkerThreads(const WorkerThreads&) = delete;
+    WorkerThreads& operator=(const WorkerThreads&) = delete;
+
+private:
+    std::vector<std::thread> threads_;
 };
 
 // Every record in case order; the cases the store lacks run on `threads`

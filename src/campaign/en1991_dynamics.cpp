@@ -16,7 +16,7 @@ double calcInteractionDampingRatio(double span_m) {
     if (span_m >= 30) return 0;
     const double L = span_m;
     const double percent = (0.0187 * L - 0.00064 * L * L) / (1 - 0.0441 * L - 0.0044 * L * L + 0.000255 * L * L * L);
-    return 0.01 * percent;
+    return 0.01 * std::max(0.0, percent);  // its numerator changes sign at 29.2 m
 }
 
 double getDeckAccelerationLimit_mps2(TrackType track) { return track == TrackType::Ballasted ? 3.5 : 5.0; }

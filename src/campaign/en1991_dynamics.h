@@ -23,7 +23,8 @@ inline constexpr NameTable<BridgeType, 3> kBridgeTypeNames{
 double calcTable66DampingRatio(BridgeType type, double span_m);
 
 // Eq. (6.13): the damping ratio added for vehicle-bridge interaction (a
-// fraction); zero from 30 m, where the standard stops giving it.
+// fraction); zero from 30 m, where the standard stops giving it, and from
+// 29.2 m, where its numerator turns negative.
 double calcInteractionDampingRatio(double span_m);
 
 // Track types of EN 1990 A2.4.4.2.1(4)P and their design deck accelerations.

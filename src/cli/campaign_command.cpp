@@ -77,7 +77,10 @@ void writeAndReport(const CampaignPlan& plan, const std::vector<nlohmann::json>&
         std::fprintf(stderr,
                      "  %s: %s; governing: %s at %s, %s at %g km/h: %.4g against "
                      "%.4g (%.0f%%)\n",
-                     b["name"].get<std::string>().c_str(), b["passes"].get<bool>() ? "passes" : "FAILS",
+                     b["name"].get<std::string>().c_str(),
+                     b["unfinished_cases"].get<int>() > 0 ? "INCOMPLETE (cases did not finish)"
+                     : b["passes"].get<bool>()            ? "passes"
+                                                          : "FAILS",
                      g["check"].get<std::string>().c_str(), g["point"].get<std::string>().c_str(),
                      g["train"].get<std::string>().c_str(), g["speed_kmh"].get<double>(), g["value"].get<double>(),
                      g["limit"].get<double>(), 100 * g["utilisation"].get<double>());
@@ -85,51 +88,63 @@ void writeAndReport(const CampaignPlan& plan, const std::vector<nlohmann::json>&
 }
 
 #ifdef TRAINBRIDGE_MPI
+// A step that every rank must pass, or every rank ends: the worst exit code
+// over the ranks (0: all passed). The first rank says why; another rank
+// says so only when the first passed (a file one node lacks).
+template <class Step>
+int runAgreedStep(const MpiSession& mpi, const Step& step) {
+    int status = 0;
+    std::string why;
+    try {
+        step();
+    } catch (const InputError& e) {
+        status = 2, why = std::string("error: ") + e.what();
+    } catch (const std::exception& e) {
+        status = 1, why = std::string("internal error: ") + e.what();
+    }
+    const int agreed = agreeOnStatus(status);
+    const int first = broadcastStatus(status);
+    if (status && mpi.getRank() == 0) std::cerr << why << "\n";
+    if (status && mpi.getRank() > 0 && first == 0) std::cerr << "rank " << mpi.getRank() << ": " << why << "\n";
+    return agreed;
+}
+
 // The same over MPI ranks: the first loads the bridges, dispatches, stores
-// and writes; bad input found on any rank ends every rank with exit 2, the
-// first alone saying why.
+// and writes; a step that fails on any rank ends every rank.
 void runCampaignOnMpiRanks(const Options& o) {
     const MpiSession mpi;
     const bool first = mpi.getRank() == 0;
-    auto quietUnlessFirst = [&](const auto& step) {
-        try {
-            return step();
-        } catch (const InputError&) {
-            if (first) throw;
-            throw CommandFailed{2};
-        }
-    };
-    const Campaign c = quietUnlessFirst([&] { return readCampaign(o.file); });
+    Campaign c;
+    if (const int s = runAgreedStep(mpi, [&] { c = readCampaign(o.file); })) throw CommandFailed{s};
     std::vector<std::string> texts;
     std::optional<CaseStore> store;
-    int status = 0;
-    if (first) try {
-            printHeader(c);
-            std::cerr << "  " << mpi.getSize() << " MPI ranks\n";
-            nlohmann::json fmax = nlohmann::json::array();
-            for (size_t b = 0; b < c.bridges.size(); ++b) {
-                double f = 0;
-                texts.push_back(loadCampaignBridgeText(c, b, &f));
-                fmax.push_back(f);
-            }
-            texts.push_back(fmax.dump());
-            store.emplace(o.output_dir);
-        } catch (const InputError& e) {
-            std::cerr << "error: " << e.what() << "\n";
-            status = 2;
+    const int loaded = runAgreedStep(mpi, [&] {
+        if (!first) return;
+        printHeader(c);
+        std::cerr << "  " << mpi.getSize() << " MPI ranks\n";
+        nlohmann::json fmax = nlohmann::json::array();
+        for (size_t b = 0; b < c.bridges.size(); ++b) {
+            double f = 0;
+            texts.push_back(loadCampaignBridgeText(c, b, &f));
+            fmax.push_back(f);
         }
-    if (const int s = broadcastStatus(status)) throw CommandFailed{s};
+        texts.push_back(fmax.dump());
+        store.emplace(o.output_dir);
+    });
+    if (loaded) throw CommandFailed{loaded};
     texts = broadcastTexts(texts);
     const std::vector<double> fmax = nlohmann::json::parse(texts.back()).get<std::vector<double>>();
     texts.pop_back();
-    const CampaignPlan plan = quietUnlessFirst([&] { return planCampaign(c, texts, fmax); });
-    if (first) printBridges(plan);
+    std::optional<CampaignPlan> plan;
+    if (const int s = runAgreedStep(mpi, [&] { plan.emplace(planCampaign(c, texts, fmax)); })) throw CommandFailed{s};
+    if (first) printBridges(*plan);
     CampaignProgress last;
     const std::vector<nlohmann::json> records =
-        runCampaignOnRanks(mpi, plan, first ? &*store : nullptr, std::max(1, o.threads),
+        runCampaignOnRanks(mpi, *plan, first ? &*store : nullptr, std::max(1, o.threads),
                            [&last](const CampaignProgress& p) { printProgress(last = p); });
-    if (first) printRate(last);
-    if (first) writeAndReport(plan, records, o.output_dir);
+    if (!first) return;
+    printRate(last);
+    writeAndReport(*plan, records, o.output_dir);
 }
 #endif
 

@@ -28,13 +28,13 @@ void sweep(const Options& o) {
         std::cerr << "error: --to-kmh " << o.to_kmh << " is below --from-kmh " << o.from_kmh << "\n";
         throw CommandFailed{2};
     }
-    const int count = static_cast<int>(std::floor((o.to_kmh - o.from_kmh) / o.step_kmh + 1e-9)) + 1;
-    if (count > 1000) {
-        std::cerr << "error: " << count << " speeds from --from-kmh, --to-kmh and --step-kmh; at most 1000\n";
+    const double count = countSpeeds(o.from_kmh, o.to_kmh, o.step_kmh);
+    if (count > kMaxSpeeds) {
+        std::cerr << "error: " << count << " speeds from --from-kmh, --to-kmh and --step-kmh; at most " << kMaxSpeeds
+                  << "\n";
         throw CommandFailed{2};
     }
-    std::vector<double> speeds;
-    for (int k = 0; k < count; ++k) speeds.push_back(o.from_kmh + k * o.step_kmh);
+    const std::vector<double> speeds = makeSpeeds(o.from_kmh, o.to_kmh, o.step_kmh);
     std::cerr << "trainbridge sweep: " << s.file << "\n  " << s.train_file << " over " << s.bridge_file << ", "
               << getSolverName(s.solver) << " solver, " << count << " speeds from " << speeds.front() << " to "
               << speeds.back() << " km/h\n";
@@ -60,7 +60,7 @@ void sweep(const Options& o) {
     const double l0 = findRegularSpacing(train);
     const nlohmann::json j = summariseSweep(
         summaries, s.output.points.front(), bridge, l0,
-        findCriticalSpeeds(l0, bridge, kmhToMs(o.from_kmh), kmhToMs(o.from_kmh + (count - 1) * o.step_kmh)));
+        findCriticalSpeeds(l0, bridge, kmhToMs(o.from_kmh), kmhToMs(speeds.back())));
     writeSweepOutputs(j, o.output_dir);
     std::cerr << "  largest " << j["resonance"]["point"].get<std::string>() << " displacement at "
               << j["resonance"]["speed_kmh"].get<double>() << " km/h; results in " << o.output_dir << "/sweep.json\n";

@@ -23,47 +23,53 @@ const char* findCheckedAcceleration(const CampaignPlan& plan) {
     return plan.campaign.en1991_modes ? "max_abs_acceleration_mps2" : "max_abs_acceleration_filtered_mps2";
 }
 
-// The largest value over the cases' summaries of the vehicles of one case.
+// The largest value of a field over one case's vehicles.
 double findVehiclePeak(const nlohmann::json& summary, const char* field) {
     double peak = 0;
     for (const nlohmann::json& v : summary["vehicles"]) peak = std::max(peak, v[field].get<double>());
     return peak;
 }
 
-nlohmann::json makeEnvelopeEntry(double value, const std::string& train, double speed_kmh) {
-    return {{"value", value}, {"train", train}, {"speed_kmh", speed_kmh}};
+// entry = {"value", "speed_kmh", extra...} when value beats the entry's (or there is none yet).
+void keepLarger(nlohmann::json& entry, double value, double speed_kmh, nlohmann::json extra = nlohmann::json::object()) {
+    if (!entry.is_null() && value <= entry["value"].get<double>()) return;
+    entry = {{"value", value}, {"speed_kmh", speed_kmh}};
+    entry.update(extra);
 }
 
-nlohmann::json summariseBridge(const CampaignPlan& plan, int b, const std::vector<nlohmann::json>& records) {
+nlohmann::json describeBridge(const CampaignPlan& plan, int b) {
     const Campaign& c = plan.campaign;
     const CampaignBridge& cb = c.bridges[b];
     const PlannedBridge& pb = plan.bridges[b];
-    nlohmann::json j;
-    j["name"] = cb.name;
-    j["file"] = cb.file;
-    j["type"] = getNameIn(kBridgeTypeNames, cb.type);
-    j["span_m"] = cb.span_m;
-    j["track"] = getNameIn(kTrackTypeNames, cb.track);
-    j["modes"] = pb.modal.getModeCount();
-    j["mode_rule"] = c.en1991_modes ? "EN 1990 A2.4.4.2.1(4)P: up to max(30 Hz, 1.5 n0, n3)" : "given";
-    j["fmax_hz"] = c.en1991_modes ? nlohmann::json(pb.fmax_hz) : nlohmann::json();
-    j["first_frequency_hz"] = pb.modal.frequency_hz[0];
-    j["highest_frequency_hz"] = pb.modal.frequency_hz[pb.modal.getModeCount() - 1];
-    j["damping_rule"] = c.en1991_damping ? "EN 1991-2 Table 6.6 with eq. (6.13)" : "given";
-    j["damping_ratio"] = pb.modal.damping_ratio.minCoeff() == pb.modal.damping_ratio.maxCoeff()
-                             ? nlohmann::json(pb.modal.damping_ratio[0])
-                             : nlohmann::json(std::vector<double>(pb.modal.damping_ratio.data(),
-                                                                  pb.modal.damping_ratio.data() +
-                                                                      pb.modal.damping_ratio.size()));
+    const Eigen::VectorXd& zeta = pb.modal.damping_ratio;
     const double acc_limit = c.deck_acceleration_limit_mps2.value_or(getDeckAccelerationLimit_mps2(cb.track));
-    const char* checked = findCheckedAcceleration(plan);
-    j["limits"] = {{"deck_acceleration_mps2", acc_limit},
-                   {"deck_acceleration_checked_on", checked},
-                   {"deflection_m", c.deflection_limit_m ? nlohmann::json(*c.deflection_limit_m) : nlohmann::json()}};
+    return {{"name", cb.name},
+            {"file", cb.file},
+            {"type", getNameIn(kBridgeTypeNames, cb.type)},
+            {"span_m", cb.span_m},
+            {"track", getNameIn(kTrackTypeNames, cb.track)},
+            {"modes", pb.modal.getModeCount()},
+            {"mode_rule", c.en1991_modes ? "EN 1990 A2.4.4.2.1(4)P: up to max(30 Hz, 1.5 n0, n3)" : "given"},
+            {"fmax_hz", c.en1991_modes ? nlohmann::json(pb.fmax_hz) : nlohmann::json()},
+            {"first_frequency_hz", pb.modal.frequency_hz[0]},
+            {"highest_frequency_hz", pb.modal.frequency_hz[pb.modal.getModeCount() - 1]},
+            {"damping_rule", c.en1991_damping ? "EN 1991-2 Table 6.6; moving loads add eq. (6.13)" : "given"},
+            {"damping_ratio", zeta.minCoeff() == zeta.maxCoeff()
+                                  ? nlohmann::json(zeta[0])
+                                  : nlohmann::json(std::vector<double>(zeta.data(), zeta.data() + zeta.size()))},
+            {"interaction_damping_ratio", pb.interaction_damping_ratio},
+            {"limits",
+             {{"deck_acceleration_mps2", acc_limit},
+              {"deck_acceleration_checked_on", findCheckedAcceleration(plan)},
+              {"deflection_m", c.deflection_limit_m ? nlohmann::json(*c.deflection_limit_m) : nlohmann::json()}}}};
+}
 
-    // EN's resonance rule, v = n0 D / i: the fundamental vertical mode
-    // (the first point's dominant one) excited by loads every D / i.
-    const int n0 = findDominantMode(pb.modal, pb.modal.findOutput(cb.output.points.front()));
+// EN's resonance rule, v = n0 D / i: the fundamental vertical mode (the
+// first point's dominant one) excited by loads every D / i.
+void addCriticalSpeeds(const CampaignPlan& plan, int b, nlohmann::json& j) {
+    const PlannedBridge& pb = plan.bridges[b];
+    const std::vector<double>& speeds = plan.campaign.speeds_kmh;
+    const int n0 = findDominantMode(pb.modal, pb.modal.findOutput(plan.campaign.bridges[b].output.points.front()));
     j["fundamental_mode"] = {{"mode", n0 + 1},
                              {"frequency_hz", pb.modal.frequency_hz[n0]},
                              {"description", n0 < static_cast<int>(pb.modal.descriptions.size())
@@ -71,102 +77,121 @@ nlohmann::json summariseBridge(const CampaignPlan& plan, int b, const std::vecto
     j["critical_speeds"] = nlohmann::json::array();
     for (const PlannedTrain& t : plan.trains) {
         const double spacing = findRegularSpacing(t.train);
-        for (const CriticalSpeed& s : findCriticalSpeedsOfMode(spacing, pb.modal, n0, kmhToMs(c.speeds_kmh.front()),
-                                                               kmhToMs(c.speeds_kmh.back())))
+        for (const CriticalSpeed& s :
+             findCriticalSpeedsOfMode(spacing, pb.modal, n0, kmhToMs(speeds.front()), kmhToMs(speeds.back())))
             j["critical_speeds"].push_back({{"train", t.name},
                                             {"regular_spacing_m", spacing},
                                             {"frequency_hz", s.frequency_hz},
                                             {"i", s.i},
                                             {"speed_kmh", msToKmh(s.speed_m_s)}});
     }
+}
 
-    // The static influence-line response of every train at every point.
-    std::vector<const RecoveryRow*> rows;
-    for (const std::string& p : cb.output.points) rows.push_back(&pb.modal.findOutput(p));
-    std::vector<std::vector<double>> statics;  // [train][point]
-    for (const PlannedTrain& t : plan.trains)
-        statics.push_back(calcPeakStaticResponse(
-            pb.modal, findMovingLoads(calcTrainLayout(t.train, pb.modal, pb.scenario.run.placement.track)), rows));
-
-    nlohmann::json governing;
-    double worst = -1;
-    bool passes = true;
-    j["points"] = nlohmann::json::object();
-    for (size_t p = 0; p < cb.output.points.size(); ++p) {
-        const std::string& point = cb.output.points[p];
-        nlohmann::json pj;
-        pj["envelope"] = nlohmann::json::object();
-        pj["trains"] = nlohmann::json::object();
-        nlohmann::json phi;
-        for (size_t t = 0; t < plan.trains.size(); ++t) {
-            const std::string& train = plan.trains[t].name;
-            nlohmann::json tj;
-            for (size_t i = 0; i < plan.cases.size(); ++i) {
-                const CampaignCase& k = plan.cases[i];
-                if (k.bridge != b || k.train != static_cast<int>(t) || records[i]["status"] != "ok") continue;
-                const nlohmann::json& peaks = records[i]["summary"]["points"][point];
-                for (const char* f : kPointFields) {
-                    const double v = peaks[f].get<double>();
-                    if (!tj.contains(f) || v > tj[f]["value"].get<double>())
-                        tj[f] = {{"value", v}, {"speed_kmh", k.speed_kmh}};
-                    if (!pj["envelope"].contains(f) || v > pj["envelope"][f]["value"].get<double>())
-                        pj["envelope"][f] = makeEnvelopeEntry(v, train, k.speed_kmh);
-                }
+// One output point: the envelope of each peak, each train's peaks and phi'_dyn
+// against its static peak (statics: [train]), and the checks against the limits.
+nlohmann::json summarisePoint(const CampaignPlan& plan, int b, const std::string& point,
+                              const std::vector<double>& statics, const std::vector<nlohmann::json>& records,
+                              const nlohmann::json& limits) {
+    nlohmann::json pj = {{"envelope", nlohmann::json::object()}, {"trains", nlohmann::json::object()}};
+    nlohmann::json phi;
+    for (size_t t = 0; t < plan.trains.size(); ++t) {
+        const std::string& train = plan.trains[t].name;
+        nlohmann::json tj;
+        for (size_t i = 0; i < plan.cases.size(); ++i) {
+            const CampaignCase& k = plan.cases[i];
+            if (k.bridge != b || k.train != static_cast<int>(t) || records[i]["status"] != "ok") continue;
+            const nlohmann::json& peaks = records[i]["summary"]["points"][point];
+            for (const char* f : kPointFields) {
+                keepLarger(tj[f], peaks[f].get<double>(), k.speed_kmh);
+                keepLarger(pj["envelope"][f], peaks[f].get<double>(), k.speed_kmh, {{"train", train}});
             }
-            if (tj.is_null()) continue;  // every case of the train failed
-            const double dynamic = tj["max_abs_displacement_m"]["value"].get<double>();
-            tj["max_abs_static_displacement_m"] = statics[t][p];
-            tj["phi_prime_dyn"] = calcDynamicEnhancement(dynamic, statics[t][p]);
-            if (phi.is_null() || tj["phi_prime_dyn"].get<double>() > phi["value"].get<double>())
-                phi = makeEnvelopeEntry(tj["phi_prime_dyn"].get<double>(), train,
-                                        tj["max_abs_displacement_m"]["speed_kmh"].get<double>());
-            pj["trains"][train] = tj;
         }
-        pj["phi_prime_dyn"] = phi;
-        pj["checks"] = nlohmann::json::array();
-        auto check = [&](const char* name, const char* field, double limit) {
-            if (!pj["envelope"].contains(field)) return;
-            const nlohmann::json& e = pj["envelope"][field];
-            const double v = e["value"].get<double>();
-            nlohmann::json cj = {{"check", name},        {"field", field},
-                                 {"limit", limit},       {"value", v},
-                                 {"margin", limit - v},  {"utilisation", v / limit},
-                                 {"passes", v <= limit}, {"train", e["train"]},
-                                 {"speed_kmh", e["speed_kmh"]}};
-            passes = passes && v <= limit;
-            if (v / limit > worst) {
-                worst = v / limit;
-                governing = cj;
-                governing["point"] = point;
-            }
-            pj["checks"].push_back(cj);
-        };
-        check("deck_acceleration", checked, acc_limit);
-        if (c.deflection_limit_m) check("deflection", "max_abs_displacement_m", *c.deflection_limit_m);
-        j["points"][point] = pj;
+        if (tj.is_null()) continue;  // every case of the train failed
+        tj["max_abs_static_displacement_m"] = statics[t];
+        // A point the train cannot deflect statically (at a support) has no factor.
+        tj["phi_prime_dyn"] = nlohmann::json();
+        if (statics[t] > 0) {
+            tj["phi_prime_dyn"] = calcDynamicEnhancement(tj["max_abs_displacement_m"]["value"].get<double>(), statics[t]);
+            keepLarger(phi, tj["phi_prime_dyn"].get<double>(), tj["max_abs_displacement_m"]["speed_kmh"].get<double>(),
+                       {{"train", train}});
+        }
+        pj["trains"][train] = tj;
     }
-    j["governing"] = governing;
-    j["passes"] = passes && !governing.is_null();
+    pj["phi_prime_dyn"] = phi;
+    pj["checks"] = nlohmann::json::array();
+    auto check = [&](const char* name, const std::string& field, double limit) {
+        if (!pj["envelope"].contains(field)) return;
+        const nlohmann::json& e = pj["envelope"][field];
+        const double v = e["value"].get<double>();
+        pj["checks"].push_back({{"check", name},        {"field", field},
+                                {"limit", limit},       {"value", v},
+                                {"margin", limit - v},  {"utilisation", v / limit},
+                                {"passes", v <= limit}, {"train", e["train"]},
+                                {"speed_kmh", e["speed_kmh"]}});
+    };
+    check("deck_acceleration", limits["deck_acceleration_checked_on"].get<std::string>(),
+          limits["deck_acceleration_mps2"].get<double>());
+    if (!limits["deflection_m"].is_null())
+        check("deflection", "max_abs_displacement_m", limits["deflection_m"].get<double>());
+    return pj;
+}
 
-    // The passengers: each real train's worst car body and floor over the speeds.
-    j["vehicles"] = nlohmann::json::object();
+// The passengers: each real train's worst car body and floor over the speeds.
+nlohmann::json summariseVehicles(const CampaignPlan& plan, int b, const std::vector<nlohmann::json>& records) {
+    nlohmann::json j = nlohmann::json::object();
     for (size_t i = 0; i < plan.cases.size(); ++i) {
         const CampaignCase& k = plan.cases[i];
         if (k.bridge != b || records[i]["status"] != "ok" || records[i]["summary"]["vehicles"].empty()) continue;
         const nlohmann::json& s = records[i]["summary"];
-        nlohmann::json& vj = j["vehicles"][plan.trains[k.train].name];
-        const double carbody = findVehiclePeak(s, "max_abs_carbody_vertical_acceleration_mps2");
-        const double floor = s["comfort"]["worst_vehicle"]["peak_floor_vertical_acceleration_mps2"].get<double>();
-        if (!vj.contains("max_abs_carbody_vertical_acceleration_mps2") ||
-            carbody > vj["max_abs_carbody_vertical_acceleration_mps2"]["value"].get<double>())
-            vj["max_abs_carbody_vertical_acceleration_mps2"] = {{"value", carbody}, {"speed_kmh", k.speed_kmh}};
-        if (!vj.contains("peak_floor_vertical_acceleration_mps2") ||
-            floor > vj["peak_floor_vertical_acceleration_mps2"]["value"].get<double>())
-            vj["peak_floor_vertical_acceleration_mps2"] = {
-                {"value", floor},
-                {"speed_kmh", k.speed_kmh},
-                {"en1990_comfort_level", s["comfort"]["worst_vehicle"]["en1990_comfort_level"]}};
+        const nlohmann::json& worst = s["comfort"]["worst_vehicle"];
+        nlohmann::json& vj = j[plan.trains[k.train].name];
+        keepLarger(vj["max_abs_carbody_vertical_acceleration_mps2"],
+                   findVehiclePeak(s, "max_abs_carbody_vertical_acceleration_mps2"), k.speed_kmh);
+        keepLarger(vj["peak_floor_vertical_acceleration_mps2"],
+                   worst["peak_floor_vertical_acceleration_mps2"].get<double>(), k.speed_kmh,
+                   {{"en1990_comfort_level", worst["en1990_comfort_level"]}});
     }
+    return j;
+}
+
+nlohmann::json summariseBridge(const CampaignPlan& plan, int b, const std::vector<nlohmann::json>& records) {
+    const CampaignBridge& cb = plan.campaign.bridges[b];
+    const PlannedBridge& pb = plan.bridges[b];
+    nlohmann::json j = describeBridge(plan, b);
+    addCriticalSpeeds(plan, b, j);
+
+    // The static influence-line response of every train at every point.
+    std::vector<const RecoveryRow*> rows;
+    for (const std::string& p : cb.output.points) rows.push_back(&pb.modal.findOutput(p));
+    std::vector<std::vector<double>> statics(cb.output.points.size());  // [point][train]
+    for (const PlannedTrain& t : plan.trains) {
+        const std::vector<double> peaks = calcPeakStaticResponse(
+            pb.modal, findMovingLoads(calcTrainLayout(t.train, pb.modal, pb.scenario.run.placement.track)), rows);
+        for (size_t p = 0; p < peaks.size(); ++p) statics[p].push_back(peaks[p]);
+    }
+
+    j["points"] = nlohmann::json::object();
+    nlohmann::json governing;
+    bool within = true;
+    for (size_t p = 0; p < cb.output.points.size(); ++p) {
+        const std::string& point = cb.output.points[p];
+        j["points"][point] = summarisePoint(plan, b, point, statics[p], records, j["limits"]);
+        for (const nlohmann::json& check : j["points"][point]["checks"]) {
+            within = within && check["passes"].get<bool>();
+            if (governing.is_null() || check["utilisation"].get<double>() > governing["utilisation"].get<double>()) {
+                governing = check;
+                governing["point"] = point;
+            }
+        }
+    }
+    j["governing"] = governing;
+    // A case that did not finish may hide the worst: the check is then incomplete.
+    int unfinished = 0;
+    for (size_t i = 0; i < plan.cases.size(); ++i)
+        unfinished += plan.cases[i].bridge == b && records[i]["status"] != "ok";
+    j["unfinished_cases"] = unfinished;
+    j["passes"] = within && !governing.is_null() && unfinished == 0;
+    j["vehicles"] = summariseVehicles(plan, b, records);
     return j;
 }
 

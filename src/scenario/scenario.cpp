@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace tb {
 namespace {
@@ -281,7 +283,10 @@ Scenario parseScenario(const TomlReader& r, const toml::table& root, const std::
 Scenario readScenario(const std::string& path) {
     const TomlReader reader(path);
     const toml::table root = reader.parse();
-    return parseScenario(reader, root, std::filesystem::path(path).parent_path());
+    Scenario s = parseScenario(reader, root, std::filesystem::path(path).parent_path());
+    std::ifstream in(path, std::ios::binary);
+    s.text.assign(std::istreambuf_iterator<char>(in), {});
+    return s;
 }
 
 Scenario readDefaultScenario() {
@@ -294,6 +299,7 @@ Scenario readDefaultScenario() {
     }
     Scenario s = parseScenario(reader, root, std::filesystem::path(kDefaultScenarioPath).parent_path());
     s.file = "(embedded default, " + std::string(kDefaultScenarioPath) + ")";
+    s.text = kDefaultScenarioText;
     return s;
 }
 

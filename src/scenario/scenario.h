@@ -18,7 +18,8 @@
 namespace tb {
 
 struct Scenario {
-    std::string file;             // where it was read from ("(default)" when embedded)
+    std::string file;             // where it was read from ("(embedded default, PATH)" when embedded)
+    std::string text;             // the file as read: what a campaign's stored cases are keyed on
     std::string train_file, bridge_file, cache_dir;
     ModeRequest modes;
     // One ratio for all modes, or one per mode; empty: the bridge's own.

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <fstream>
 
 namespace tb {
@@ -25,8 +26,7 @@ struct Ran {
     std::vector<nlohmann::json> records;
 };
 
-Ran runTestCampaign(const std::string& file) {
-    Ran r;
+CampaignPlan planTestCampaign(const std::string& file) {
     const Campaign c = readCampaign(test::getTestData("campaign/" + file));
     std::vector<std::string> texts;
     std::vector<double> fmax;
@@ -34,7 +34,14 @@ Ran runTestCampaign(const std::string& file) {
         fmax.push_back(0);
         texts.push_back(loadCampaignBridgeText(c, b, &fmax.back()));
     }
-    r.plan = planCampaign(c, texts, fmax);
+    return planCampaign(c, texts, fmax);
+}
+
+// `spoil` may break the plan before the cases run.
+Ran runTestCampaign(const std::string& file, const std::function<void(CampaignPlan&)>& spoil = {}) {
+    Ran r;
+    r.plan = planTestCampaign(file);
+    if (spoil) spoil(r.plan);
     r.records = runCampaign(r.plan, CaseStore(test::getTestDir()), 2, {});
     r.summary = summariseCampaign(r.plan, r.records);
     return r;
@@ -46,7 +53,14 @@ TEST(Campaign, HslmResonanceIsWhereTheStandardsRulePutsIt) {
     EXPECT_EQ(r.summary["cases"]["ok"], r.plan.cases.size());
     EXPECT_NEAR(b["fundamental_mode"]["frequency_hz"].get<double>(), 5.0, 1e-3);
     EXPECT_EQ(b["modes"], 3);  // 5, 20 and 45 Hz: up to n3 = 45 Hz
-    EXPECT_NEAR(b["damping_ratio"].get<double>(), 0.005 + calcInteractionDampingRatio(kSpan), 1e-12);
+    // Table 6.6 for every case; eq. (6.13)'s interaction damping for the moving loads alone,
+    // which lack the vehicles it stands in for.
+    EXPECT_NEAR(b["damping_ratio"].get<double>(), 0.005, 1e-12);
+    EXPECT_NEAR(b["interaction_damping_ratio"].get<double>(), calcInteractionDampingRatio(kSpan), 1e-12);
+    EXPECT_GT(calcInteractionDampingRatio(kSpan), 0.002);
+    const PlannedBridge& pb = r.plan.bridges[0];
+    EXPECT_NEAR(pb.getModal(SolverKind::MovingLoad).damping_ratio.minCoeff(), 0.005 + calcInteractionDampingRatio(kSpan), 1e-12);
+    EXPECT_NEAR(pb.getModal(SolverKind::Monolithic).damping_ratio.maxCoeff(), 0.005, 1e-12);
     const std::vector<double>& speeds = r.plan.campaign.speeds_kmh;
     const double step = speeds[1] - speeds[0];
     int checked = 0;
@@ -99,6 +113,26 @@ TEST(Campaign, StaticResponseIsTheBeamsInfluenceLine) {
                          tj["max_abs_displacement_m"]["value"].get<double>() /
                                  tj["max_abs_static_displacement_m"].get<double>() - 1);
     }
+}
+
+TEST(Campaign, ACaseThatFailsIsCountedAndTheOthersGoOn) {
+    // One train's cases given to a solver that cannot run a train of axle
+    // loads (the reader refuses this; here the plan is broken after it).
+    const Ran r = runTestCampaign("hslm_beam.toml", [](CampaignPlan& p) { p.trains[1].solver = SolverKind::Staggered; });
+    const int per_train = r.plan.campaign.speeds_kmh.size();
+    EXPECT_EQ(r.summary["cases"]["failed"], per_train);
+    EXPECT_EQ(r.summary["cases"]["ok"], 2 * per_train);
+    for (size_t i = 0; i < r.plan.cases.size(); ++i)
+        if (r.plan.cases[i].train == 1) {
+            EXPECT_EQ(r.records[i]["status"], "failed");
+            EXPECT_NE(r.records[i]["reason"].get<std::string>().find("only the moving-load solver runs it"),
+                      std::string::npos) << r.records[i]["reason"];
+        }
+    const nlohmann::json& b = r.summary["bridges"][0];
+    EXPECT_EQ(b["unfinished_cases"], per_train);
+    EXPECT_FALSE(b["passes"].get<bool>());  // the check is incomplete
+    EXPECT_FALSE(b["points"]["midspan"]["trains"].contains("HSLM-A5"));
+    EXPECT_TRUE(b["points"]["midspan"]["trains"].contains("HSLM-A10"));
 }
 
 TEST(Campaign, AVehicleTrainRunsWithItsSolverAndReportsItsCarBodies) {

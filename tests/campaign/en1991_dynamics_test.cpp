@@ -22,8 +22,9 @@ TEST(En1991Dynamics, Table66DampingRatios) {
 
 TEST(En1991Dynamics, InteractionDampingOfEq613) {
     EXPECT_NEAR(calcInteractionDampingRatio(10), 0.01 * 0.123 / 0.374, 1e-12);
-    // Positive below 30 m, none from it.
-    for (double span = 1; span < 30; span += 1) EXPECT_GT(calcInteractionDampingRatio(span), 0) << span;
+    // Positive below 29.2 m (where the numerator 0.0187 L - 0.00064 L^2 vanishes), none from it.
+    for (double span = 1; span < 29.2; span += 0.5) EXPECT_GT(calcInteractionDampingRatio(span), 0) << span;
+    EXPECT_EQ(calcInteractionDampingRatio(29.5), 0);
     EXPECT_EQ(calcInteractionDampingRatio(30), 0);
     EXPECT_EQ(calcInteractionDampingRatio(46), 0);
 }

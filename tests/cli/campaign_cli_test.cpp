@@ -147,7 +147,6 @@ TEST(CampaignCli, AnEditedCampaignRecomputesOnlyTheCasesItChanged) {
     ASSERT_EQ(r.exit_code, 0) << r.out;
     EXPECT_EQ(findStoredBefore(r.out), 2 * 61) << r.out;
     // Another damping changes every case.
-    std::ofstream(edited, std::ios::app) << "";
     std::string damped = readFile(edited);
     damped = std::regex_replace(damped, std::regex(R"(damping = "en1991-2")"), "damping_ratio = 0.01");
     std::ofstream(edited) << damped;
@@ -171,8 +170,7 @@ TEST_P(CampaignBadInput, ExitsTwoNamingTheLineBeforeAnyCaseRuns) {
     std::string text = readFile(getTestData("campaign/hslm_beam.toml"));
     ASSERT_NE(text.find(b.from), std::string::npos) << b.from;
     text.replace(text.find(b.from), std::string(b.from).size(), b.to);
-    text = std::regex_replace(text, std::regex(R"(file = "beam_5hz.toml")"),
-                              "file = \"" + getTestData("campaign/beam_5hz.toml") + "\"");
+    text = std::regex_replace(text, std::regex(R"(file = "(beam[^"]*))"), "file = \"" + getTestData("campaign/") + "$1");
     const std::string path = getTestDir() + "/bad.toml", dir = getTestDir() + "/out";
     std::ofstream(path) << text;
     const Result r = run("campaign " + path + " -o " + dir);
@@ -198,6 +196,8 @@ INSTANTIATE_TEST_SUITE_P(
                     "expected \"en1991-2\""},
         BadCampaign{"unknown_span_type", R"(type = "steel-composite")", R"(type = "timber")", "type =",
                     "expected one of \"steel-composite\", \"prestressed-concrete\", \"reinforced-concrete\""},
+        BadCampaign{"modes_below_the_cutoff", R"(file = "beam_5hz.toml")", R"(file = "beam_5hz_two_modes.toml")",
+                    "[[bridges]]", "its modes stop at 20"},
         BadCampaign{"axle_loads_on_a_vehicle_solver", "[speeds]", "solver = \"monolithic\"\n\n[speeds]", "[[trains]]",
                     "only the moving-load solver runs it"}),
     [](const ::testing::TestParamInfo<BadCampaign>& i) { return std::string(i.param.name); });

@@ -35,7 +35,7 @@ TEST(HslmTrains, FollowTable63AndFigure612) {
         EXPECT_EQ(t.name, "HSLM-A" + std::to_string(h.number));
         EXPECT_FALSE(t.hasVehicles());
         const std::vector<AxleLoad>& a = t.axle_loads;
-        // Two power cars of 4 axles, two end coaches of 3, N + 1 shared bogies of 2.
+        // Two power cars of 4 axles, the end coaches' own bogies of 2, N + 1 shared bogies of 2.
         ASSERT_EQ(static_cast<int>(a.size()), 2 * h.coaches + 14);
         const double length = 2 * (17 + 3.525 / 2) + (h.coaches + 2) * h.coach_m;
         EXPECT_NEAR(t.calcLength(), length, 1e-9);
