@@ -16,7 +16,6 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -64,14 +63,19 @@ int countStoredCases(const std::string& dir) {
     return n;
 }
 
-// How many cases the run found stored before it started, from its progress line.
+// How many cases the run found stored before it started, from its last progress line: "(N stored before)".
 int findStoredBefore(const std::string& out) {
-    static const std::regex stored(R"(\((\d+) stored before\))");
-    std::string last;
-    for (auto it = std::sregex_iterator(out.begin(), out.end(), stored);
-         it != std::sregex_iterator(); ++it)
-        last = (*it)[1];
-    return last.empty() ? -1 : std::stoi(last);
+    const size_t end = out.rfind(" stored before)");
+    if (end == std::string::npos) return -1;
+    const size_t begin = out.rfind('(', end);
+    return std::stoi(out.substr(begin + 1, end - begin - 1));
+}
+
+// The text with every `from` replaced (std::regex trips GCC 12's
+// maybe-uninitialized warning under the sanitizers).
+std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
+    for (size_t at = 0; (at = text.find(from, at)) != std::string::npos; at += to.size()) text.replace(at, from.size(), to);
+    return text;
 }
 
 constexpr int kCases = 3 * 61;  // hslm_beam.toml: three trains, 200 to 440 km/h by 4
@@ -138,17 +142,16 @@ TEST(CampaignCli, AnEditedCampaignRecomputesOnlyTheCasesItChanged) {
     ASSERT_EQ(run(campaignArgs("hslm_beam.toml", dir, 2)).exit_code, 0);
     // Two more speeds per train and one train fewer: 2 x 61 cases kept, 2 x 2 new.
     std::string text = readFile(getTestData("campaign/hslm_beam.toml"));
-    text = std::regex_replace(text, std::regex("to_kmh = 440"), "to_kmh = 448");
-    text = std::regex_replace(text, std::regex(R"(\["A1", "A5", "A10"\])"), R"(["A1", "A10"])");
+    text = replaceAll(text, "to_kmh = 440", "to_kmh = 448");
+    text = replaceAll(text, R"(["A1", "A5", "A10"])", R"(["A1", "A10"])");
     const std::string edited = getTestDir() + "/edited.toml";
-    std::ofstream(edited) << std::regex_replace(text, std::regex(R"(file = "beam_5hz.toml")"),
-                                                "file = \"" + getTestData("campaign/beam_5hz.toml") + "\"");
+    std::ofstream(edited) << replaceAll(text, R"(file = "beam)", "file = \"" + getTestData("campaign/beam"));
     const Result r = run("campaign " + edited + " -o " + dir + " -j 2");
     ASSERT_EQ(r.exit_code, 0) << r.out;
     EXPECT_EQ(findStoredBefore(r.out), 2 * 61) << r.out;
     // Another damping changes every case.
     std::string damped = readFile(edited);
-    damped = std::regex_replace(damped, std::regex(R"(damping = "en1991-2")"), "damping_ratio = 0.01");
+    damped = replaceAll(damped, R"(damping = "en1991-2")", "damping_ratio = 0.01");
     std::ofstream(edited) << damped;
     const Result d = run("campaign " + edited + " -o " + dir + " -j 2");
     ASSERT_EQ(d.exit_code, 0) << d.out;
@@ -170,7 +173,7 @@ TEST_P(CampaignBadInput, ExitsTwoNamingTheLineBeforeAnyCaseRuns) {
     std::string text = readFile(getTestData("campaign/hslm_beam.toml"));
     ASSERT_NE(text.find(b.from), std::string::npos) << b.from;
     text.replace(text.find(b.from), std::string(b.from).size(), b.to);
-    text = std::regex_replace(text, std::regex(R"(file = "(beam[^"]*))"), "file = \"" + getTestData("campaign/") + "$1");
+    text = replaceAll(text, R"(file = "beam)", "file = \"" + getTestData("campaign/beam"));
     const std::string path = getTestDir() + "/bad.toml", dir = getTestDir() + "/out";
     std::ofstream(path) << text;
     const Result r = run("campaign " + path + " -o " + dir);
