@@ -126,9 +126,12 @@ TEST(CampaignCli, TwoThreadsAndTwoMpiRanksWriteWhatOneThreadWrites) {
     expectSameOutputs(two, one);
 #ifdef TRAINBRIDGE_MPI
     const std::string ranks = getTestDir() + "/ranks";
+    // Under LeakSanitizer, Open MPI's own allocations that outlive MPI_Finalize (its
+    // plugins, unloaded by then, cannot be named in a suppression) would fail every
+    // rank: leaks are not checked for the ranks alone; memory errors still are.
     const Result r3 = run(campaignArgs("hslm_beam.toml", ranks, 1),
-                          std::string(TRAINBRIDGE_MPIEXEC) + " -n 2 --oversubscribe " +
-                              (geteuid() == 0 ? "--allow-run-as-root " : ""));
+                          "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" " + std::string(TRAINBRIDGE_MPIEXEC) +
+                              " -n 2 --oversubscribe " + (geteuid() == 0 ? "--allow-run-as-root " : ""));
     ASSERT_EQ(r3.exit_code, 0) << r3.out;
     EXPECT_NE(r3.out.find("2 MPI ranks"), std::string::npos) << r3.out;
     expectSameOutputs(ranks, one);
