@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <deque>
 #include <stdexcept>
 #include <thread>
 
@@ -26,28 +27,41 @@ void sendText(const std::string& text, int destination, int tag) {
     MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, destination, tag, MPI_COMM_WORLD);
 }
 
-// The first rank: hands out cases to the ranks that ask and stores what they
-// send back, while its own threads take cases from the same ledger.
+// Each rank keeps this many cases asked for ahead of the one it runs, so
+// that it never waits for the first rank between cases.
+constexpr int kCasesAhead = 2;
+
+// The first rank: answers every ask (a request, or a record with which a
+// rank asks for its next case) with a case, or -1 once none is left, and
+// stores the records, while its own threads take cases from the same
+// ledger. A rank is through when it has had kCasesAhead answers of -1 (its
+// asks outnumber the cases it got by that many) or has reported a fault.
 std::vector<nlohmann::json> dispatch(const MpiSession& mpi, const CampaignPlan& plan, const CaseStore& store,
                                      int threads, const ProgressCallback& progress) {
     CaseLedger ledger(plan, store, progress);
     {
         const WorkerThreads pool(ledger, threads);
-        for (int running = mpi.getSize() - 1; running > 0;) {
+        std::vector<int> ended(mpi.getSize(), 0);  // -1 answers sent, or kCasesAhead after a fault
+        for (int through = 0; through < mpi.getSize() - 1;) {
             int waiting = 0;
             MPI_Status status;
             MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
             if (!waiting) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                std::this_thread::sleep_for(std::chrono::microseconds(200));
                 continue;
             }
-            const std::string text = receiveText(status.MPI_SOURCE, status.MPI_TAG, &status);
+            const int rank = status.MPI_SOURCE;
+            const std::string text = receiveText(rank, status.MPI_TAG, &status);
             if (status.MPI_TAG == kFault) {  // that rank has stopped
-                ledger.fault(std::make_exception_ptr(
-                    std::runtime_error("rank " + std::to_string(status.MPI_SOURCE) + ": " + text)));
-                --running;
+                ledger.fault(std::make_exception_ptr(std::runtime_error("rank " + std::to_string(rank) + ": " + text)));
+                if (ended[rank] < kCasesAhead) ++through;
+                ended[rank] = kCasesAhead;
                 continue;
             }
+            if (ended[rank] >= kCasesAhead) continue;
+            const int next = ledger.take();
+            MPI_Send(&next, 1, MPI_INT, rank, kCase, MPI_COMM_WORLD);
+            if (next < 0 && ++ended[rank] == kCasesAhead) ++through;
             if (status.MPI_TAG == kResult) {
                 const size_t end = text.find('\n');  // "INDEX\nRECORD"
                 try {
@@ -56,25 +70,34 @@ std::vector<nlohmann::json> dispatch(const MpiSession& mpi, const CampaignPlan& 
                     ledger.fault(std::current_exception());
                 }
             }
-            const int next = ledger.take();
-            MPI_Send(&next, 1, MPI_INT, status.MPI_SOURCE, kCase, MPI_COMM_WORLD);
-            if (next < 0) --running;
         }
     }  // the threads join here
     return ledger.release();
 }
 
-// Any other rank: asks for a case, runs it, sends its record with the next
-// request; a fault it cannot record is sent instead, and it stops.
+// Any other rank: asks for kCasesAhead cases, then runs them one by one,
+// each record asking for one more, until the first rank has none left; a
+// fault it cannot record is sent instead, and it stops.
 void serve(const CampaignPlan& plan) {
-    std::string result;
-    for (;;) {
-        sendText(result, 0, result.empty() ? kRequest : kResult);
-        int next = -1;
-        MPI_Recv(&next, 1, MPI_INT, 0, kCase, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (next < 0) return;
+    for (int k = 0; k < kCasesAhead; ++k) sendText("", 0, kRequest);
+    std::deque<int> cases;
+    for (int ended = 0; ended < kCasesAhead || !cases.empty();) {
+        // Every answer already here, and one at least when no case is queued.
+        for (int ready = 1; ended < kCasesAhead && (cases.empty() || ready);) {
+            MPI_Iprobe(0, kCase, MPI_COMM_WORLD, &ready, MPI_STATUS_IGNORE);
+            if (!ready && !cases.empty()) break;
+            int next = -1;
+            MPI_Recv(&next, 1, MPI_INT, 0, kCase, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            if (next < 0)
+                ++ended;
+            else
+                cases.push_back(next);
+        }
+        if (cases.empty()) continue;
+        const int i = cases.front();
+        cases.pop_front();
         try {
-            result = std::to_string(next) + "\n" + runCampaignCase(plan, next);
+            sendText(std::to_string(i) + "\n" + runCampaignCase(plan, i), 0, kResult);
         } catch (const std::exception& e) {
             sendText(e.what(), 0, kFault);
             return;

@@ -157,6 +157,9 @@ CampaignPlan planCampaign(Campaign c, const std::vector<std::string>& bridge_tex
                                 {"program", kProgramVersion},
                                 {"outputs", outputs}};
                 k.key = hashText(k.definition.dump());
+                RunSettings run = plan.bridges[b].scenario.run;
+                run.placement.speed_m_s = kmhToMs(v);
+                k.simulated_s = calcEndTime(run, plan.trains[t].train.calcLastAxleOffset(), plan.bridges[b].modal.length_m);
                 plan.cases.push_back(std::move(k));
             }
     }

@@ -25,6 +25,9 @@ struct CampaignCase {
     double speed_kmh = 0;
     nlohmann::json definition;  // what the result depends on
     std::string key;            // 16 hex digits, a hash of the definition
+    // The simulated time: what a case costs, to hand out the longest first
+    // (so that no core is left with a long case at the end).
+    double simulated_s = 0;
 };
 
 struct PlannedBridge {

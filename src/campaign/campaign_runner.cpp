@@ -5,6 +5,7 @@
 #include "output/run_outputs.h"
 #include "scenario/scenario_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -72,6 +73,10 @@ CaseLedger::CaseLedger(const CampaignPlan& plan, const CaseStore& store, Progres
         else
             missing_.push_back(i);
     }
+    // Longest first; ties in case order, so that the order is the same on every run.
+    std::stable_sort(missing_.begin(), missing_.end(), [&](int a, int b) {
+        return plan.cases[a].simulated_s > plan.cases[b].simulated_s;
+    });
     p_.total = plan.cases.size();
     p_.stored = p_.total - missing_.size();
 }

@@ -8,6 +8,9 @@
 #include "output/campaign_outputs.h"
 
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <cstdio>
 #include <iostream>
@@ -21,6 +24,17 @@ struct Options {
     std::string file, output_dir = "out/campaign";
     int threads = 0;  // 0: every core
 };
+
+// Cases allocate and free their histories one after another (a moving-load
+// case: 7 MB in 10 ms). glibc would map each large block afresh and fault in
+// its pages, which threads of one process do one at a time; kept in the
+// heap, the pages are reused from case to case.
+void keepLargeBlocksInTheHeap() {
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
 
 void printProgress(const CampaignProgress& p) {
     const int left = p.total - p.stored - p.done;
@@ -114,6 +128,7 @@ int runAgreedStep(const MpiSession& mpi, const Step& step) {
 void runCampaignOnMpiRanks(const Options& o) {
     const MpiSession mpi;
     const bool first = mpi.getRank() == 0;
+    keepLargeBlocksInTheHeap();
     Campaign c;
     if (const int s = runAgreedStep(mpi, [&] { c = readCampaign(o.file); })) throw CommandFailed{s};
     std::vector<std::string> texts;
@@ -175,6 +190,7 @@ CampaignPlan prepareCampaign(const Campaign& c) {
 
 std::vector<nlohmann::json> runCampaignCases(const CampaignPlan& plan, const std::string& dir, int threads) {
     if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    keepLargeBlocksInTheHeap();
     const CaseStore store(dir);
     CampaignProgress last;
     std::vector<nlohmann::json> records =
