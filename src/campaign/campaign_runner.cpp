@@ -79,6 +79,7 @@ CaseLedger::CaseLedger(const CampaignPlan& plan, const CaseStore& store, Progres
     });
     p_.total = plan.cases.size();
     p_.stored = p_.total - missing_.size();
+    if (progress_) progress_(p_);  // what is left before the first case
 }
 
 int CaseLedger::take() {

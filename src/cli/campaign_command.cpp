@@ -54,7 +54,7 @@ void printProgress(const CampaignProgress& p) {
 // After the last case: how fast they ran (what tools/bench/campaign reads).
 void printRate(const CampaignProgress& last) {
     if (last.done == 0)
-        std::cerr << "  every case was stored already\n";
+        std::fprintf(stderr, "  every case was stored already (%d stored before)\n", last.stored);
     else
         std::fprintf(stderr, "\n  ran %d cases in %.3f s: %.4g cases per s\n", last.done, last.elapsed_s,
                      last.done / last.elapsed_s);
