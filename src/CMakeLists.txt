@@ -50,6 +50,7 @@ add_library(trainbridge_core STATIC
   coupling/held_wheelsets.cpp
   coupling/modal_bridge_force.cpp
   coupling/train_on_bridge.cpp
+  coupling/quasi_static_modes.cpp
   solvers/results.cpp
   solvers/run_settings.cpp
   solvers/monolithic_solver.cpp
@@ -60,6 +61,7 @@ add_library(trainbridge_core STATIC
   solvers/critical_speed.cpp
   solvers/static_response.cpp
   signal/lowpass.cpp
+  signal/second_derivative.cpp
   signal/spectrum.cpp
   signal/comfort_weighting.cpp
   signal/comfort_indices.cpp

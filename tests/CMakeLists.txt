@@ -77,7 +77,7 @@ trainbridge_test(coupling_tests coupling/wheel_rail_contact_test.cpp
   coupling/sesia_run_test.cpp coupling/study_span_run_test.cpp
   coupling/lateral_contact_test.cpp coupling/eccentric_track_test.cpp
   coupling/scenario_values_test.cpp
-  coupling/rough_track_test.cpp
+  coupling/rough_track_test.cpp coupling/quasi_static_modes_test.cpp
   SLOW MonolithicSolver.UndampedVehicleStandingOnTheBridgeConservesEnergy
     MonolithicSolver.UndampedVehicleHeldByTheRailConservesEnergy
     MonolithicSolver.SprungMassOnBeamMatchesPerfectContactReference
@@ -95,7 +95,8 @@ endif()
 trainbridge_test(track_tests track/track_spectrum_test.cpp track/profile_generator_test.cpp
   track/irregularity_profile_test.cpp)
 trainbridge_test(signal_tests signal/lowpass_test.cpp signal/spectrum_test.cpp
-  signal/comfort_weighting_test.cpp signal/comfort_indices_test.cpp signal/third_octave_test.cpp)
+  signal/comfort_weighting_test.cpp signal/comfort_indices_test.cpp signal/third_octave_test.cpp
+  signal/second_derivative_test.cpp)
 trainbridge_test(oma_tests oma/ssi_cov_test.cpp oma/ambient_test.cpp
   oma/record_window_test.cpp oma/model_matching_test.cpp)
 trainbridge_test(campaign_tests

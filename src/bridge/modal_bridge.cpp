@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -173,15 +174,36 @@ ModalBridge keepModes(ModalBridge b, int n) {
     if (n < 1 || n > b.getModeCount())
         throw std::invalid_argument("keepModes: " + std::to_string(n) + " modes of '" + b.name + "', which has " +
                                     std::to_string(b.getModeCount()));
-    b.frequency_hz.conservativeResize(n);
-    b.damping_ratio.conservativeResize(n);
-    b.descriptions.resize(std::min<size_t>(b.descriptions.size(), n));
-    for (RailLine& l : b.rail_lines) {
-        l.vertical_m.conservativeResize(Eigen::NoChange, n);
-        l.lateral_m.conservativeResize(Eigen::NoChange, n);
+    std::vector<int> first(n);
+    std::iota(first.begin(), first.end(), 0);
+    return selectModes(b, first);
+}
+
+ModalBridge selectModes(const ModalBridge& b, const std::vector<int>& modes) {
+    for (int k : modes)
+        if (k < 0 || k >= b.getModeCount())
+            throw std::invalid_argument("selectModes: mode " + std::to_string(k + 1) + " of '" + b.name +
+                                        "', which has " + std::to_string(b.getModeCount()));
+    const Eigen::Map<const Eigen::VectorXi> index(modes.data(), modes.size());
+    ModalBridge s;
+    s.name = b.name;
+    s.length_m = b.length_m;
+    s.frequency_hz = b.frequency_hz(index);
+    s.damping_ratio = b.damping_ratio(index);
+    for (int k : modes)
+        if (k < static_cast<int>(b.descriptions.size())) s.descriptions.push_back(b.descriptions[k]);
+    for (const RailLine& l : b.rail_lines) {
+        RailLine line = l;
+        line.vertical_m = l.vertical_m(Eigen::all, index);
+        line.lateral_m = l.lateral_m(Eigen::all, index);
+        s.rail_lines.push_back(std::move(line));
     }
-    for (RecoveryRow& r : b.outputs) r.row.conservativeResize(n);
-    return b;
+    for (const RecoveryRow& r : b.outputs) {
+        RecoveryRow row = r;
+        row.row = r.row(index);
+        s.outputs.push_back(std::move(row));
+    }
+    return s;
 }
 
 std::string formatModalText(const ModalBridge& b) {

@@ -72,6 +72,8 @@ struct ModalBridge {
 // The first `count` modes of a bridge (count <= its mode count), every
 // per-mode array cut to them.
 ModalBridge keepModes(ModalBridge bridge, int count);
+// The modes listed (indices into the bridge's), in that order.
+ModalBridge selectModes(const ModalBridge& bridge, const std::vector<int>& modes);
 
 // Writes the versioned modal file (JSON, format in docs/bridge.md); a failed
 // write leaves no file. Reading checks every size against the mode count.

@@ -4,6 +4,7 @@
 #include "coupling/wheel_rail_contact.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -25,10 +26,11 @@ ModalBridgeForce::ModalBridgeForce(const SimTK::GeneralForceSubsystem& forces,
                                    const ModalBridge& bridge, std::vector<WheelContact> wheels,
                                    double speed_m_s, double front_x0_m,
                                    std::unique_ptr<const HeldWheelsets> held,
-                                   std::shared_ptr<const IrregularityProfile> irregularity)
+                                   std::shared_ptr<const IrregularityProfile> irregularity,
+                                   std::unique_ptr<const QuasiStaticModes> stiff)
     : forces_(forces), matter_(matter), wheels_(std::move(wheels)),
       speed_m_s_(speed_m_s), front_x0_m_(front_x0_m), rail_(bridge), held_(std::move(held)),
-      irregularity_(std::move(irregularity)) {
+      irregularity_(std::move(irregularity)), stiff_(std::move(stiff)) {
     omega2_ = bridge.calcAngularFrequencies().cwiseAbs2();
     two_zeta_omega_ = bridge.calcModalDamping();
 }
@@ -52,6 +54,11 @@ void ModalBridgeForce::realizeTopology(SimTK::State& state) const {
     if (held_) {
         c.rail_u = c.rail_v = c.rail_convective_a = Eigen::VectorXd::Zero(rows);
         c.held = held_->makeScratch();
+    }
+    if (stiff_) {
+        c.stiff_q = Eigen::VectorXd::Zero(stiff_->getModeCount());
+        c.stiff_u = c.stiff_v = c.rail_load_N = c.trial_u = c.trial_v = Eigen::VectorXd::Zero(rows);
+        c.trial_body_forces.resize(matter_.getNumBodies());
     }
     cache_ = forces_.allocateLazyCacheEntry(state, SimTK::Stage::Dynamics,
                                             new SimTK::Value<BridgeCouplingCache>(c));
@@ -133,28 +140,82 @@ ModalBridgeForce::WheelRail ModalBridgeForce::calcWheelRail(const SimTK::State& 
     return r;
 }
 
+namespace {
+
+// The stiff modes' response has converged when a pass changes it by less
+// than this, relative to its size, far below the integrator's accuracy.
+constexpr double kQuasiStaticTolerance = 1e-6;
+// Each pass contracts the change at least twentyfold on a Hertz spring
+// (docs/coupling.md): this many passes without converging means a contact
+// stiffer than the bridge under it, which the quasi-static modes cannot carry.
+constexpr int kQuasiStaticMaxPasses = 30;
+
+}  // namespace
+
+template <class RailForces>
+void ModalBridgeForce::solveQuasiStatic(BridgeCouplingCache& c, const RailForces& calcRailForces) const {
+    const RailShapes& rail = stiff_->getRail();
+    c.stiff_u.setZero();
+    c.stiff_v.setZero();
+    for (int pass = 0;; ++pass) {
+        calcRailForces();
+        for (int i = 0; i < getWheelCount(); ++i) {
+            c.rail_load_N[2 * i] = -(wheels_[i].static_load_N + c.rail_forces_N[2 * i]);
+            c.rail_load_N[2 * i + 1] = -c.rail_forces_N[2 * i + 1];
+        }
+        stiff_->calcCoordinates(c.points, c.rail_load_N, c.stiff_q);
+        double change = 0, size = 0;
+        for (int i = 0; i < getWheelCount(); ++i) {
+            const RailShapes::RailValue z = rail.calcVertical(c.points[i], c.stiff_q);
+            const RailShapes::RailValue y = rail.calcLateral(c.points[i], c.stiff_q);
+            change = std::max({change, std::abs(z.w_m - c.stiff_u[2 * i]), std::abs(y.w_m - c.stiff_u[2 * i + 1])});
+            size = std::max({size, std::abs(z.w_m), std::abs(y.w_m)});
+            c.stiff_u.segment<2>(2 * i) << z.w_m, y.w_m;
+            // The bowl moving with the wheel; the loads' own rate is left out (quasi-static).
+            c.stiff_v.segment<2>(2 * i) << speed_m_s_ * z.slope, speed_m_s_ * y.slope;
+        }
+        if (change <= kQuasiStaticTolerance * size) return;
+        if (pass == kQuasiStaticMaxPasses)
+            throw std::runtime_error("the quasi-static modes under the wheels did not converge in " +
+                                     std::to_string(kQuasiStaticMaxPasses) + " passes");
+    }
+}
+
+void ModalBridgeForce::calcContactForces(const SimTK::State& s, BridgeCouplingCache& c) const {
+    const ModalView q = getModalCoordinates(s);
+    for (int i = 0; i < getWheelCount(); ++i) {
+        const WheelContact& w = wheels_[i];
+        WheelRail r = calcWheelRail(s, i, q);
+        if (stiff_) {
+            r.compression_m += c.stiff_u[2 * i];
+            r.lateral_gap_m += c.stiff_u[2 * i + 1];
+        }
+        const NormalContact n = calcNormalContact(w.static_load_N, w.stiffness_N_m, r.compression_m);
+        c.points[i] = r.point;
+        c.rail_forces_N[2 * i] = n.force_N - w.static_load_N;
+        c.rail_forces_N[2 * i + 1] = w.lateral_stiffness_N_m * r.lateral_gap_m;  // rail on wheel
+    }
+}
+
 void ModalBridgeForce::calcForce(const SimTK::State& s,
                                  SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
     if (held_) return calcHeldForces(s, body_forces);
-    const ModalView q = getModalCoordinates(s);
     BridgeCouplingCache& c = SimTK::Value<BridgeCouplingCache>::updDowncast(
                                  forces_.updCacheEntry(s, cache_)).upd();
+    if (stiff_)
+        solveQuasiStatic(c, [&] { calcContactForces(s, c); });
+    else
+        calcContactForces(s, c);
     c.modal_force.setZero();
     for (int i = 0; i < getWheelCount(); ++i) {
         const WheelContact& w = wheels_[i];
-        const WheelRail r = calcWheelRail(s, i, q);
-        const NormalContact n = calcNormalContact(w.static_load_N, w.stiffness_N_m, r.compression_m);
-        const double fy = w.lateral_stiffness_N_m * r.lateral_gap_m;  // rail on wheel
-        c.points[i] = r.point;
-        c.rail_forces_N[2 * i] = n.force_N - w.static_load_N;
-        c.rail_forces_N[2 * i + 1] = fy;
+        const double fz = c.rail_forces_N[2 * i], fy = c.rail_forces_N[2 * i + 1];
         // The vehicle's coordinates already carry the static load against
         // gravity: the wheelset feels the change only. The rail feels all of it,
         // spread over the segment's two nodes by eq. (12).
-        matter_.getMobilizedBody(w.wheelset)
-            .applyForceToBodyPoint(s, w.station, SimTK::Vec3(0, fy, c.rail_forces_N[2 * i]), body_forces);
-        rail_.addWheelLoad(r.point, w.static_load_N, c.rail_forces_N[2 * i], fy, c.modal_force);
+        matter_.getMobilizedBody(w.wheelset).applyForceToBodyPoint(s, w.station, SimTK::Vec3(0, fy, fz), body_forces);
+        rail_.addWheelLoad(c.points[i], w.static_load_N, fz, fy, c.modal_force);
     }
     forces_.markCacheValueRealized(s, cache_);
 }
@@ -243,6 +304,24 @@ void ModalBridgeForce::calcHeldForces(const SimTK::State& s,
                                  forces_.updCacheEntry(s, cache_)).upd();
     findPoints(s, c.points);
     calcRailMotion(c.points, getModalCoordinates(s), getModalVelocities(s), c.rail_u, c.rail_v, c.rail_convective_a);
+    if (stiff_) {
+        // Trial passes: the springs' forces on the rail with the rail lowered by
+        // the stiff modes, their forces on the bogies discarded.
+        solveQuasiStatic(c, [&] {
+            c.trial_u = c.rail_u + c.stiff_u;
+            c.trial_v = c.rail_v + c.stiff_v;
+            c.trial_body_forces.setToZero();
+            for (int v = 0; v < held_->getVehicleCount(); ++v) {
+                const HeldWheelsets::Rows rows = held_->getRows(v);
+                held_->calcForces(v, s, matter_, c.trial_u.segment(rows.first, rows.count),
+                                  c.trial_v.segment(rows.first, rows.count),
+                                  c.rail_convective_a.segment(rows.first, rows.count), c.trial_body_forces,
+                                  c.rail_forces_N.segment(rows.first, rows.count), c.held);
+            }
+        });
+        c.rail_u += c.stiff_u;
+        c.rail_v += c.stiff_v;
+    }
     c.modal_force.setZero();
     // Vehicle by vehicle, the rail's load read from the shapes just used for its motion.
     for (int v = 0; v < held_->getVehicleCount(); ++v) {
@@ -256,6 +335,15 @@ void ModalBridgeForce::calcHeldForces(const SimTK::State& s,
                                c.rail_forces_N[2 * i + 1], c.modal_force);
     }
     forces_.markCacheValueRealized(s, cache_);
+}
+
+void ModalBridgeForce::calcQuasiStaticCoordinates(const SimTK::State& s, Eigen::VectorXd& q) const {
+    if (!stiff_) throw std::logic_error("ModalBridgeForce: no modes are kept quasi-statically");
+    const BridgeCouplingCache& c = getCouplingCache(s);
+    const WheelForces& w = getWheelForces(s);
+    Eigen::VectorXd load(2 * getWheelCount());
+    for (int i = 0; i < getWheelCount(); ++i) load.segment<2>(2 * i) << -w.normal_N[i], -w.lateral_N[i];
+    stiff_->calcCoordinates(c.points, load, q);
 }
 
 void ModalBridgeForce::calcHeldModalAccelerations(const SimTK::State& s, CarriedMassScratch& m) const {

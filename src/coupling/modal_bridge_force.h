@@ -9,7 +9,9 @@
 // wheelsets: their inertia joins the modal equations as a moving mass,
 // (I + Phi_c^T A Phi_c) qddot = ..., solved here by conjugate gradients.
 // The track's irregularity, when there is one, lies on top of the rail's
-// motion in both (coupling/rail_irregularity.h).
+// motion in both (coupling/rail_irregularity.h). The bridge's stiff modes,
+// when some are kept quasi-statically (quasi_static_modes.h), add their
+// static response to the wheel loads to the rail under the wheels.
 //
 // Axes: x along the bridge from its first abutment, y left, z up. The
 // vehicles' coordinates are measured in a frame that travels with the train
@@ -18,6 +20,7 @@
 
 #include "bridge/modal_bridge.h"
 #include "coupling/held_wheelsets.h"
+#include "coupling/quasi_static_modes.h"
 #include "coupling/rail_shapes.h"
 #include "track/irregularity_profile.h"
 
@@ -56,6 +59,11 @@ struct BridgeCouplingCache {
     // springs' working storage.
     Eigen::VectorXd rail_u, rail_v, rail_convective_a;
     HeldWheelsets::Scratch held;
+    // Quasi-static modes: their coordinates, the rail's displacement and
+    // velocity under the wheels from them (z, y rows), the loads on the
+    // rail that make them, and a held run's trial motion and body forces.
+    Eigen::VectorXd stiff_q, stiff_u, stiff_v, rail_load_N, trial_u, trial_v;
+    SimTK::Vector_<SimTK::SpatialVec> trial_body_forces;
 };
 
 // The wheel forces (Stage::Acceleration: with held wheelsets they carry
@@ -72,7 +80,8 @@ public:
                      const SimTK::SimbodyMatterSubsystem& matter, const ModalBridge& bridge,
                      std::vector<WheelContact> wheels, double speed_m_s, double front_x0_m,
                      std::unique_ptr<const HeldWheelsets> held = nullptr,
-                     std::shared_ptr<const IrregularityProfile> irregularity = nullptr);
+                     std::shared_ptr<const IrregularityProfile> irregularity = nullptr,
+                     std::unique_ptr<const QuasiStaticModes> stiff = nullptr);
 
     // The modal coordinates and velocities of a state, and their ż: views
     // into the state's z and ż (no copy), which follow the state's later
@@ -84,6 +93,10 @@ public:
     // Starts the bridge displaced and moving (free vibration from given modal coordinates).
     void setModalState(SimTK::State& s, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
     const BridgeCouplingCache& getCouplingCache(const SimTK::State& s) const;  // Stage::Dynamics
+    // The quasi-static modes (null: none) and their coordinates under the
+    // wheel loads of a state, the wheelsets' inertia included (Stage::Acceleration).
+    const QuasiStaticModes* getQuasiStaticModes() const { return stiff_.get(); }
+    void calcQuasiStaticCoordinates(const SimTK::State& s, Eigen::VectorXd& q) const;
     const WheelForces& getWheelForces(const SimTK::State& s) const;            // Stage::Acceleration
     double findWheelX(const SimTK::State& s, int wheel) const;
     // The bridge's kinetic energy, with that of the wheelsets it carries when
@@ -122,6 +135,16 @@ private:
     void applyCarriedMass(const std::vector<RailShapes::Point>& points, ModalRef x, Eigen::VectorXd& rail_x,
                           Eigen::VectorXd& out, Eigen::VectorXd& vehicle_force) const;
     void calcHeldForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const;
+    // Contact springs: the rail's force on each wheel into c.rail_forces_N
+    // and where each wheel is into c.points, the rail raised by c.stiff_u.
+    void calcContactForces(const SimTK::State& s, BridgeCouplingCache& c) const;
+    // The stiff modes' static response to the wheels' loads, which depend on
+    // it: c.stiff_u by fixed-point iteration from zero, each pass
+    // recalculating c.rail_forces_N for the last c.stiff_u. Each pass
+    // contracts the change by the wheel's stiffness times the stiff modes'
+    // flexibility under it (1e-4 on a suspension, 5e-2 on a Hertz spring).
+    template <class RailForces>
+    void solveQuasiStatic(BridgeCouplingCache& c, const RailForces& calcRailForces) const;
     // The modal accelerations into m.qddot, and the rail's force on each
     // wheel with their part in them into m.rail_forces_N.
     void calcHeldModalAccelerations(const SimTK::State& s, CarriedMassScratch& m) const;
@@ -134,6 +157,7 @@ private:
     RailShapes rail_;
     std::unique_ptr<const HeldWheelsets> held_;
     std::shared_ptr<const IrregularityProfile> irregularity_;  // null: smooth rails
+    std::unique_ptr<const QuasiStaticModes> stiff_;            // null: every mode integrated
     // Set in realizeTopology: mutable because Simbody's topology hook is const.
     mutable SimTK::ZIndex z0_;
     mutable SimTK::CacheEntryIndex cache_, wheel_cache_;

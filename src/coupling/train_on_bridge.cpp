@@ -5,7 +5,12 @@
 #include "vehicle/floor_points.h"
 #include "vehicle/multibody_vehicle.h"
 
+#include "common/units.h"
+
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace tb {
 namespace {
@@ -16,10 +21,10 @@ constexpr double kRailScale_m = 1e-3, kRailAccelerationScale_mps2 = 1.0;
 
 }  // namespace
 
-TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
+TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& full_bridge,
                              const TrainPlacement& placement, const ContactSettings& contact,
-                             std::shared_ptr<const IrregularityProfile> irregularity)
-    : matter_(system_), forces_(system_), layout_(calcTrainLayout(train, bridge, placement.track)) {
+                             std::shared_ptr<const IrregularityProfile> irregularity, double quasi_static_above_hz)
+    : matter_(system_), forces_(system_), layout_(calcTrainLayout(train, full_bridge, placement.track)) {
     const TrainLayout& layout = layout_;
     const bool held = contact.law == ContactLaw::Rigid;
     std::vector<std::vector<SimTK::MobilizedBodyIndex>> mobods;
@@ -53,10 +58,29 @@ TrainOnBridge::TrainOnBridge(const Train& train, const ModalBridge& bridge,
         }
         wheels.push_back(w);
     }
+    // The fastest hop of a wheelset on its contact springs: it drives the bridge's modes near it.
+    double fastest_hop_hz = 0;
+    for (size_t i = 0; i < wheels.size();) {
+        const TrainWheel& t = layout.wheels[i];
+        double k = 0;
+        for (; i < wheels.size() && layout.wheels[i].vehicle == t.vehicle && layout.wheels[i].wheelset == t.wheelset; ++i)
+            k += wheels[i].stiffness_N_m;
+        const double m = train.types[train.vehicles[t.vehicle].type].spec.bodies[t.wheelset].mass_kg;
+        fastest_hop_hz = std::max(fastest_hop_hz, std::sqrt(k / m) / kTwoPi);
+    }
+    quasi_static_above_hz_ =
+        quasi_static_above_hz > 0 ? quasi_static_above_hz : calcDefaultQuasiStaticCutoff(full_bridge, fastest_hop_hz);
+    integrated_modes_ = findDynamicModes(full_bridge, quasi_static_above_hz_);
+    const std::vector<int> stiff = findQuasiStaticModes(full_bridge, quasi_static_above_hz_);
+    if (integrated_modes_.empty())
+        throw std::invalid_argument("TrainOnBridge: every mode of bridge '" + full_bridge.name + "' is above " +
+                                    std::to_string(quasi_static_above_hz_) + " Hz, none left to integrate");
+    const ModalBridge bridge = stiff.empty() ? full_bridge : selectModes(full_bridge, integrated_modes_);
     auto* force = new ModalBridgeForce(forces_, matter_, bridge, std::move(wheels), placement.speed_m_s,
                                        placement.front_x0_m,
                                        held ? std::make_unique<const HeldWheelsets>(train, layout, mobods) : nullptr,
-                                       std::move(irregularity));
+                                       std::move(irregularity),
+                                       stiff.empty() ? nullptr : std::make_unique<const QuasiStaticModes>(full_bridge, stiff));
     SimTK::Force::Custom(forces_, force);  // takes ownership
     bridge_force_ = force;
     system_.realizeTopology();

@@ -15,6 +15,7 @@
 
 #include <Simbody.h>
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,15 +24,23 @@ namespace tb {
 
 class TrainOnBridge {
 public:
-    // irregularity: the track's, null for smooth rails.
+    // irregularity: the track's, null for smooth rails. The bridge's modes
+    // above quasi_static_above_hz are kept quasi-statically
+    // (quasi_static_modes.h), above calcDefaultQuasiStaticCutoff for 0;
+    // std::invalid_argument if that leaves none to integrate.
     TrainOnBridge(const Train& train, const ModalBridge& bridge, const TrainPlacement& placement,
                   const ContactSettings& contact,
-                  std::shared_ptr<const IrregularityProfile> irregularity = nullptr);
+                  std::shared_ptr<const IrregularityProfile> irregularity = nullptr,
+                  double quasi_static_above_hz = std::numeric_limits<double>::infinity());
     TrainOnBridge(const TrainOnBridge&) = delete;  // subsystems point at system_
     TrainOnBridge& operator=(const TrainOnBridge&) = delete;
 
     const SimTK::MultibodySystem& getSystem() const { return system_; }
     const ModalBridgeForce& getBridgeForce() const { return *bridge_force_; }
+    // The bridge's modes the force element integrates (indices into the
+    // bridge's), in the order of its modal coordinates.
+    const std::vector<int>& getIntegratedModes() const { return integrated_modes_; }
+    double getQuasiStaticCutoffHz() const { return quasi_static_above_hz_; }
     // The body of each vehicle that carries its passengers (its heaviest).
     const SimTK::MobilizedBody& getCarBody(int vehicle) const;
     int getVehicleCount() const { return car_bodies_.size(); }
@@ -53,6 +62,8 @@ private:
     std::vector<SimTK::MobilizedBodyIndex> car_bodies_;
     std::vector<SpringEnd> floor_stations_;
     TrainLayout layout_;
+    std::vector<int> integrated_modes_;
+    double quasi_static_above_hz_;
     Eigen::VectorXd z_weights_;
 };
 

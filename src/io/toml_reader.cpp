@@ -23,7 +23,7 @@ void TomlReader::checkKeys(const toml::table& t, const std::vector<std::string>&
 double TomlReader::requirePositive(const toml::table& t, const char* key, const std::string& where,
                                    bool zero_allowed) const {
     const double v = require<double>(t, key, where);
-    if (v < 0 || (v == 0 && !zero_allowed))
+    if (!(v > 0 || (v == 0 && zero_allowed)))  // NaN fails too
         fail(t.get(key), where + "." + key + " must be " + (zero_allowed ? "zero or more" : "positive"));
     return v;
 }

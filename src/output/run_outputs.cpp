@@ -65,6 +65,10 @@ nlohmann::json summariseRun(const Results& r, const BridgeHistories& h, const Ou
     j["comfort"] = summariseTrainComfort(r, j["vehicles"]);
     j["lost_contact_samples"] = r.lost_contact_samples;
     j["integrator"] = {{"steps", r.steps}, {"realizations", r.realizations}};
+    if (r.solver == SolverKind::Monolithic) {
+        j["integrator"]["quasi_static_modes"] = r.quasi_static_modes;
+        j["integrator"]["quasi_static_above_hz"] = r.quasi_static_above_hz;
+    }
     if (r.solver == SolverKind::Staggered)
         j["iterations"] = {{"mean_per_step", r.steps ? double(r.iterations) / r.steps : 0.0},
                            {"max_per_step", r.max_step_iterations},

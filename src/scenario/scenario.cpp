@@ -139,7 +139,8 @@ struct ScenarioParser {
         if (n && !n->is_table()) r.fail(n, "solver: expected a name (\"staggered\") or a table [solver]");
         const toml::table* t = n ? n->as_table() : nullptr;
         if (!t) return;
-        r.checkKeys(*t, {"name", "integrator", "accuracy", "max_step_s", "fixed_step_s"}, "[solver]");
+        r.checkKeys(*t, {"name", "integrator", "accuracy", "max_step_s", "fixed_step_s", "quasi_static_above_hz"},
+                    "[solver]");
         s.solver = getNamed(*t, "name", s.solver, kSolverNames, solverMessage(t->get("name")));
         IntegratorSettings& i = s.run.integrator;
         i.method = getNamed(*t, "integrator", i.method, kIntegratorNames,
@@ -152,6 +153,8 @@ struct ScenarioParser {
         if (t->get("fixed_step_s")) i.fixed_step_s = r.requirePositive(*t, "fixed_step_s", "[solver]", true);
         checkStep(*t, "max_step_s", "[solver]", i.max_step_s);
         checkStep(*t, "fixed_step_s", "[solver]", i.fixed_step_s);
+        if (t->get("quasi_static_above_hz"))
+            i.quasi_static_above_hz = r.requirePositive(*t, "quasi_static_above_hz", "[solver]");
     }
 
     void readStaggered() const {

@@ -1,6 +1,8 @@
 #include "solvers/monolithic_solver.h"
 
+#include "coupling/quasi_static_modes.h"
 #include "coupling/train_on_bridge.h"
+#include "signal/second_derivative.h"
 
 #include <chrono>
 #include <cmath>
@@ -48,7 +50,16 @@ std::string findBadState(const SimTK::State& s, const TrainOnBridge& system) {
 Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSettings& settings,
                       const std::function<void(double, double)>& progress) {
     const auto start = std::chrono::steady_clock::now();
-    const TrainOnBridge system(train, bridge, settings.placement, settings.contact, settings.irregularity);
+    // The stiff modes leave the integrated system (coupling/quasi_static_modes.h).
+    const double cutoff_hz = settings.integrator.quasi_static_above_hz;
+    if (cutoff_hz > 0 && findDynamicModes(bridge, cutoff_hz).empty()) {
+        std::ostringstream m;
+        m << "[solver] quasi_static_above_hz = " << cutoff_hz << " Hz is below every mode of bridge '" << bridge.name
+          << "' (the lowest at " << bridge.frequency_hz.minCoeff() << " Hz): the monolithic system needs a mode to integrate";
+        throw UnusableSettings(m.str());
+    }
+    const TrainOnBridge system(train, bridge, settings.placement, settings.contact, settings.irregularity, cutoff_hz);
+    const std::vector<int>& integrated = system.getIntegratedModes();
     const ModalBridgeForce& force = system.getBridgeForce();
     const double t_end = calcEndTime(settings, system.getLayout().last_axle_m, bridge.length_m);
     const int samples = calcSampleCount(settings, t_end);
@@ -65,6 +76,8 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
     SimTK::TimeStepper stepper(system.getSystem(), *integrator);
     stepper.initialize(state);
     auto last_report = start;
+    const QuasiStaticModes* stiff = force.getQuasiStaticModes();
+    Eigen::VectorXd q_stiff;
     for (int k = 0; k < samples; ++k) {
         const double t = k / settings.output_rate_hz;
         if (k > 0) {
@@ -87,8 +100,8 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
             throw SimulationDiverged(m.str());
         }
         r.time_s[k] = s.getTime();
-        r.q.row(k) = force.getModalCoordinates(s).transpose();
-        r.qddot.row(k) = force.getModalAccelerations(s).transpose();
+        r.q(k, integrated) = force.getModalCoordinates(s).transpose();
+        r.qddot(k, integrated) = force.getModalAccelerations(s).transpose();
         for (int v = 0; v < vehicles; ++v) {
             const SimTK::Vec3 a = system.getCarBody(v).getBodyOriginAcceleration(s);
             r.carbody_vertical_mps2(k, v) = a[2];
@@ -102,6 +115,10 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
             r.floor_lateral_mps2(k, i) = a[1];
         }
         const WheelForces& c = force.getWheelForces(s);
+        if (stiff) {
+            force.calcQuasiStaticCoordinates(s, q_stiff);
+            r.q(k, stiff->getModes()) = q_stiff.transpose();
+        }
         for (int w = 0; w < wheels; ++w) {
             r.wheel_normal_N(k, w) = c.normal_N[w];
             r.wheel_lateral_N(k, w) = c.lateral_N[w];
@@ -113,6 +130,11 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
             last_report = now;
         }
     }
+    if (stiff && samples >= 4)
+        r.qddot(Eigen::all, stiff->getModes()) =
+            calcSecondDerivative(r.q(Eigen::all, stiff->getModes()), 1 / settings.output_rate_hz);
+    r.quasi_static_modes = stiff ? stiff->getModeCount() : 0;
+    r.quasi_static_above_hz = system.getQuasiStaticCutoffHz();
     r.steps = integrator->getNumStepsTaken();
     r.realizations = integrator->getNumRealizations();
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

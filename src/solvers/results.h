@@ -37,6 +37,8 @@ struct Results {
     std::vector<std::string> vehicle_type;  // per vehicle
     int lost_contact_samples = 0;           // samples with at least one wheel off its rail
     long steps = 0, realizations = 0;       // the integrator's cost
+    int quasi_static_modes = 0;             // monolithic: modes kept quasi-statically,
+    double quasi_static_above_hz = 0;       // those above this frequency
     // Staggered: iterations between the subsystems, in all and at most in a
     // step, and the steps that reached the iteration limit unconverged.
     long iterations = 0, unconverged_steps = 0;

@@ -28,6 +28,9 @@ struct IntegratorSettings {
     double accuracy = 1e-3;
     double max_step_s = 2e-3;
     double fixed_step_s = 0;           // > 0: no error control, this step
+    // The bridge's modes above this frequency are kept quasi-statically
+    // (coupling/quasi_static_modes.h); 0: the default rule there.
+    double quasi_static_above_hz = 0;
 };
 
 // The study's staggered scheme (Section 4.3): Newmark-beta (beta = 1/4,

@@ -64,10 +64,11 @@ Peaks integrateCrossing(const Rhs& rhs, int size, double dt) {
 
 // The sprung mass with a massless wheel that stays on the beam (the study's
 // perfect contact), or with the 5 kg wheelset on a contact spring of total
-// stiffness kc. State: q (modes), qdot, y, ydot, [zw, zwdot].
+// stiffness kc. State: q (modes), qdot, y, ydot, zw, zwdot (the last two
+// unused without a spring: one size for both keeps GCC's bounds analysis quiet).
 inline Peaks integrateReference(double kc, double dt = 2e-5) {
     const bool spring = kc > 0;
-    const int n = kModes, size = 2 * n + (spring ? 4 : 2);
+    const int n = kModes, size = 2 * n + 4;
     auto rhs = [&](double t, const std::vector<double>& s) {
         std::vector<double> d(size, 0);
         const double x = kSpeed * t;

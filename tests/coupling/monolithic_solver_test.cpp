@@ -5,6 +5,7 @@
 #include "beam_references.h"
 #include "bridge/analytic_bridge.h"
 #include "coupling/train_on_bridge.h"
+#include "signal/lowpass.h"
 #include "solvers/monolithic_solver.h"
 #include "test_paths.h"
 #include "vehicle/consist.h"
@@ -17,12 +18,15 @@ namespace tb {
 namespace {
 
 // Tight integration, to compare physics; the contact law each test's own.
+// Every mode integrated, as in the references (the quasi-static modes have
+// their own test below).
 RunSettings makeSettings(ContactLaw law = ContactLaw::Rigid) {
     RunSettings r = makeCrossingSettings();
     r.contact.law = law;
     r.integrator.method = IntegratorMethod::RkMerson;
     r.integrator.accuracy = 1e-7;
     r.integrator.max_step_s = 1e-3;
+    r.integrator.quasi_static_above_hz = 1e9;
     return r;
 }
 
@@ -136,6 +140,8 @@ TEST(MonolithicSolver, RefiningTheAccuracyChangesPeaksByLessThanAMillionth) {
     const ModalBridge beam = makeBeam(0.025);
     RunSettings coarse = makeCrossingSettings(), fine = makeSettings();
     fine.integrator.accuracy = 1e-8;
+    // The same model, the default quasi-static modes: this test is about the integration.
+    fine.integrator.quasi_static_above_hz = coarse.integrator.quasi_static_above_hz;
     const Train train = readTestTrain("quarter_car_train.toml");
     const Peaks a = calcPeaks(runMonolithic(train, beam, coarse), beam);
     const Peaks b = calcPeaks(runMonolithic(train, beam, fine), beam);
@@ -144,6 +150,41 @@ TEST(MonolithicSolver, RefiningTheAccuracyChangesPeaksByLessThanAMillionth) {
     // The acceptance is 0.5%; measured -2.4e-7 and 1.1e-8, about 3x each.
     EXPECT_NEAR(a.midspan_m / b.midspan_m, 1, 7.5e-7);
     EXPECT_NEAR(a.body_mps2 / b.body_mps2, 1, 3.5e-8);
+}
+
+TEST(MonolithicSolver, StiffModesKeptQuasiStaticallyFreeTheStepAndChangeNoPeak) {
+    // The damped beam's modes 5-10 (119-478 Hz) lie above the default
+    // cut-off of 100 Hz: kept quasi-statically, out of the integrated state,
+    // they no longer hold RK3's step to their period. Against every mode
+    // integrated by RK-Merson at 1e-7: the peaks of midspan displacement, its
+    // 30 Hz acceleration, the body's acceleration and the wheel load.
+    const ModalBridge beam = makeBeam(0.025);
+    const Train train = readTestTrain("damped_quarter_car_train.toml");
+    RunSettings split = makeCrossingSettings();
+    split.output_rate_hz = 500;
+    RunSettings integrated = split, reference = makeSettings();
+    integrated.integrator.quasi_static_above_hz = 1e9;
+    reference.output_rate_hz = 500;
+    const Results a = runMonolithic(train, beam, split), b = runMonolithic(train, beam, integrated);
+    const Results ref = runMonolithic(train, beam, reference);
+    ASSERT_EQ(a.quasi_static_modes, 6);
+    ASSERT_EQ(b.quasi_static_modes, 0);
+    const Eigen::VectorXd row = beam.findOutput("midspan").row.transpose();
+    auto peaks = [&](const Results& r) {
+        const Eigen::VectorXd filtered = calcLowPass(r.qddot * row, r.output_rate_hz, 30);
+        return std::vector<double>{(r.q * row).cwiseAbs().maxCoeff(), filtered.cwiseAbs().maxCoeff(),
+                                   r.carbody_vertical_mps2.cwiseAbs().maxCoeff(),
+                                   r.wheel_normal_N.col(0).maxCoeff() - r.wheel_static_N[0]};
+    };
+    const std::vector<double> pa = peaks(a), pref = peaks(ref);
+    const char* names[] = {"midspan_displacement", "midspan_acceleration_30hz", "body_acceleration", "wheel_load_change"};
+    for (int i = 0; i < 4; ++i) {
+        RecordProperty(std::string(names[i]) + "_ratio", std::to_string(pa[i] / pref[i]));
+        EXPECT_NEAR(pa[i] / pref[i], 1, 2e-3) << names[i];
+    }
+    RecordProperty("steps_split", std::to_string(a.steps));
+    RecordProperty("steps_integrated", std::to_string(b.steps));
+    EXPECT_LT(3 * a.steps, b.steps);
 }
 
 // At rest on the undamped beam, put down on it unloaded: the static loads'

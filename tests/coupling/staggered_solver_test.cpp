@@ -48,6 +48,7 @@ TEST(StaggeredSolver, AgreesWithTheMonolithicSolverOverTheWholeHistory) {
     s.integrator.method = IntegratorMethod::RkMerson;
     s.integrator.accuracy = 1e-7;
     s.integrator.max_step_s = 1e-3;
+    s.integrator.quasi_static_above_hz = 1e9;  // every mode integrated, as the staggered solver does
     const Results a = runMonolithic(train, beam, s), b = runStaggered(train, beam, s);
     ASSERT_EQ(a.time_s.size(), b.time_s.size());
     const Eigen::VectorXd row = beam.findOutput("midspan").row.transpose();
@@ -75,6 +76,7 @@ TEST(StaggeredSolver, HeavyWheelsetLoadsAgreeWithTheMonolithicSolverHoldingIt) {
     s.integrator.method = IntegratorMethod::RkMerson;
     s.integrator.accuracy = 1e-7;
     s.integrator.max_step_s = 5e-4;
+    s.integrator.quasi_static_above_hz = 1e9;  // every mode integrated, as the staggered solver does
     s.staggered.step_s = 1e-4;
     const Results a = runMonolithic(train, beam, s), b = runStaggered(train, beam, s);
     const Eigen::MatrixXd da = a.wheel_normal_N.rowwise() - a.wheel_normal_N.row(0);  // dynamic part
