@@ -60,11 +60,11 @@ RailShapes::WheelMotion RailShapes::calcMotion(const Point& p, double speed_m_s,
 void RailShapes::addLoad(const Point& p, double fy_N, double fz_N, Eigen::VectorXd& modal_force) const {
     if (!p.isOnLine()) return;  // rigid track takes it
     const int k = p.segment.node;
-    for (const auto& [node, alpha] : {std::pair{k, p.segment.alpha1}, std::pair{k + 1, p.segment.alpha2}}) {
-        if (alpha == 0) continue;
-        if (fz_N != 0) modal_force.noalias() += (alpha * fz_N) * vertical_[p.line].col(node);
-        if (fy_N != 0) modal_force.noalias() += (alpha * fy_N) * lateral_[p.line].col(node);
-    }
+    const Eigen::MatrixXd &V = vertical_[p.line], &L = lateral_[p.line];
+    const double a1 = p.segment.alpha1, a2 = p.segment.alpha2;
+    // One pass over the four columns: the loop that the realizations spend most in.
+    modal_force.noalias() += (a1 * fz_N) * V.col(k) + (a2 * fz_N) * V.col(k + 1) + (a1 * fy_N) * L.col(k) +
+                             (a2 * fy_N) * L.col(k + 1);
 }
 
 }  // namespace tb
