@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 extern "C" {
@@ -104,9 +105,11 @@ long countRealizationAllocations(const TrainOnBridge& system, const SimTK::State
 }
 
 // At several times along the crossing, on a state realized there; on smooth
-// rails or on an irregularity profile.
-void expectNoAllocation(const Train& train, const ModalBridge& bridge, ContactLaw law, bool rough = false) {
-    SCOPED_TRACE(train.name + ", " + getNameIn(kContactLawNames, law) + (rough ? ", rough" : ""));
+// rails or on an irregularity profile; with the modes above a cut-off kept quasi-statically.
+void expectNoAllocation(const Train& train, const ModalBridge& bridge, ContactLaw law, bool rough = false,
+                        double quasi_static_above_hz = std::numeric_limits<double>::infinity()) {
+    SCOPED_TRACE(train.name + ", " + getNameIn(kContactLawNames, law) + (rough ? ", rough" : "") + ", modes above " +
+                 std::to_string(quasi_static_above_hz) + " Hz quasi-static");
     ContactSettings contact;
     contact.law = law;
     TrainPlacement p;
@@ -121,7 +124,7 @@ void expectNoAllocation(const Train& train, const ModalBridge& bridge, ContactLa
         request.length_m = 500;
         profile = std::make_shared<const IrregularityProfile>(makeRandomProfile(request));
     }
-    const TrainOnBridge system(train, bridge, p, contact, profile);
+    const TrainOnBridge system(train, bridge, p, contact, profile, quasi_static_above_hz);
     SimTK::State s = system.makeInitialState();
     for (double t : {0.1, 0.5, 1.3, 2.9}) {
         s.updTime() = t;
@@ -138,6 +141,9 @@ TEST(RealizationAllocation, TheBridgeElementAllocatesNothing) {
     for (const ContactLaw law : {ContactLaw::Rigid, ContactLaw::Hertz})
         for (const bool rough : {false, true}) expectNoAllocation(readTestTrain("quarter_car_ten_train.toml"), beam, law, rough);
     expectNoAllocation(readTrain(test::getSourcePath("vehicles/etr500y.toml")), beam, ContactLaw::Rigid);
+    // Modes 5-10 (119-478 Hz) quasi-static: their fixed-point passes too.
+    for (const ContactLaw law : {ContactLaw::Rigid, ContactLaw::Hertz})
+        expectNoAllocation(readTestTrain("quarter_car_ten_train.toml"), beam, law, false, 100);
 }
 
 }  // namespace
