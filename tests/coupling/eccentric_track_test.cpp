@@ -98,9 +98,19 @@ TEST_F(EccentricTrack, StandingLocomotiveTwistsTheDeckAndRollsItsCarBodyAsTheSta
     SimTK::TimeStepper ts(system.getSystem(), integ);
     ts.initialize(s);
     const double t_end = 20;
-    ts.stepTo(t_end - 1);
-    const double roll_before = system.getCarBody(0).getBodyRotation(integ.getState()).convertRotationToBodyFixedXYZ()[0];
-    ts.stepTo(t_end);
+    auto findRoll = [&] { return system.getCarBody(0).getBodyRotation(integ.getState()).convertRotationToBodyFixedXYZ()[0]; };
+    // The roll averaged over the last period of the car body's sway (0.3 Hz),
+    // whose last ring of ~1e-6 would otherwise decide the comparison below.
+    const double sway_period_s = 1 / 0.3;
+    const int samples = 64;
+    ts.stepTo(t_end - sway_period_s);
+    double roll = 0, roll_before = 0;
+    for (int k = 1; k <= samples; ++k) {
+        const double t = t_end - sway_period_s * (1 - double(k) / samples);
+        ts.stepTo(t);
+        roll += findRoll() / samples;
+        if (roll_before == 0 && t >= t_end - 1) roll_before = findRoll();
+    }
     const SimTK::State& st = integ.getState();
     const Eigen::VectorXd q = system.getBridgeForce().getModalCoordinates(st);
     const RailUnderWheels ours = findRailUnderWheels(b, layout, p.front_x0_m, q);
@@ -159,10 +169,9 @@ TEST_F(EccentricTrack, StandingLocomotiveTwistsTheDeckAndRollsItsCarBodyAsTheSta
         const Dof& d = m.dofs[m.free[f]];
         if (d.body == spec.findCarBody() && d.axis == Axis::RX) roll_ref = x_f[f];
     }
-    const double roll = system.getCarBody(0).getBodyRotation(st).convertRotationToBodyFixedXYZ()[0];
     RecordProperty("car_body_roll_urad", formatNumber(1e6 * roll));
     RecordProperty("car_body_roll_reference_urad", formatNumber(1e6 * roll_ref));
-    RecordProperty("car_body_roll_change_last_second", formatNumber(roll / roll_before - 1));
+    RecordProperty("car_body_roll_change_last_second", formatNumber(findRoll() / roll_before - 1));
     RecordProperty("car_body_roll_error", formatNumber(roll / roll_ref - 1));
     // Left side down (rx < 0: y left, z up), by the rails' mean roll under
     // the four wheelsets, (w_left - w_right) / 1.5 m: the reference above
@@ -174,8 +183,8 @@ TEST_F(EccentricTrack, StandingLocomotiveTwistsTheDeckAndRollsItsCarBodyAsTheSta
     RecordProperty("car_body_roll_over_rail_roll_error", formatNumber(roll / rail_roll - 1));
     EXPECT_LT(roll, 0);
     EXPECT_NEAR(roll / rail_roll, 1, 6e-7);
-    // Measured 1.9e-7 (what the 20 s of settling leave: the roll still moves
-    // by 6e-7 in the last second).
+    // Measured 1.5e-7 for the roll averaged over the last sway period (the
+    // instantaneous roll still rings by ~1e-6 after 20 s of settling).
     EXPECT_NEAR(roll / roll_ref, 1, 6e-7);
 }
 
