@@ -81,6 +81,7 @@ trainbridge_test(coupling_tests coupling/wheel_rail_contact_test.cpp
   SLOW MonolithicSolver.UndampedVehicleStandingOnTheBridgeConservesEnergy
     MonolithicSolver.UndampedVehicleHeldByTheRailConservesEnergy
     MonolithicSolver.SprungMassOnBeamMatchesPerfectContactReference
+    MonolithicSolver.StiffModesUnderAContactSpringChangeNoPeak
     LateralContact.BridgeWheelsetAndBodyOscillateAsThreeMassesOnSprings
     RoughTrack.CarBodyAccelerationOnRigidTrackMatchesTheFrequencyDomainPrediction
     RoughTrack.CrossLevelRollsTheCarBodyAsTheFrequencyDomainPredicts

@@ -185,24 +185,17 @@ ModalBridge selectModes(const ModalBridge& b, const std::vector<int>& modes) {
             throw std::invalid_argument("selectModes: mode " + std::to_string(k + 1) + " of '" + b.name +
                                         "', which has " + std::to_string(b.getModeCount()));
     const Eigen::Map<const Eigen::VectorXi> index(modes.data(), modes.size());
-    ModalBridge s;
-    s.name = b.name;
-    s.length_m = b.length_m;
+    ModalBridge s = b;  // every field; the per-mode ones cut below
     s.frequency_hz = b.frequency_hz(index);
     s.damping_ratio = b.damping_ratio(index);
+    s.descriptions.clear();
     for (int k : modes)
         if (k < static_cast<int>(b.descriptions.size())) s.descriptions.push_back(b.descriptions[k]);
-    for (const RailLine& l : b.rail_lines) {
-        RailLine line = l;
-        line.vertical_m = l.vertical_m(Eigen::all, index);
-        line.lateral_m = l.lateral_m(Eigen::all, index);
-        s.rail_lines.push_back(std::move(line));
+    for (size_t l = 0; l < b.rail_lines.size(); ++l) {
+        s.rail_lines[l].vertical_m = b.rail_lines[l].vertical_m(Eigen::all, index);
+        s.rail_lines[l].lateral_m = b.rail_lines[l].lateral_m(Eigen::all, index);
     }
-    for (const RecoveryRow& r : b.outputs) {
-        RecoveryRow row = r;
-        row.row = r.row(index);
-        s.outputs.push_back(std::move(row));
-    }
+    for (size_t r = 0; r < b.outputs.size(); ++r) s.outputs[r].row = b.outputs[r].row(index);
     return s;
 }
 

@@ -56,7 +56,7 @@ void ModalBridgeForce::realizeTopology(SimTK::State& state) const {
         c.held = held_->makeScratch();
     }
     if (stiff_) {
-        c.stiff_q = Eigen::VectorXd::Zero(stiff_->getModeCount());
+        c.stiff_q = c.stiff_qdot = Eigen::VectorXd::Zero(stiff_->getModeCount());
         c.stiff_u = c.stiff_v = c.rail_load_N = c.trial_u = c.trial_v = Eigen::VectorXd::Zero(rows);
         c.trial_body_forces.resize(matter_.getNumBodies());
     }
@@ -164,6 +164,7 @@ void ModalBridgeForce::solveQuasiStatic(BridgeCouplingCache& c, const RailForces
             c.rail_load_N[2 * i + 1] = -c.rail_forces_N[2 * i + 1];
         }
         stiff_->calcCoordinates(c.points, c.rail_load_N, c.stiff_q);
+        stiff_->calcConvectiveRate(c.points, c.rail_load_N, speed_m_s_, c.stiff_qdot);
         double change = 0, size = 0;
         for (int i = 0; i < getWheelCount(); ++i) {
             const RailShapes::RailValue z = rail.calcVertical(c.points[i], c.stiff_q);
@@ -171,8 +172,9 @@ void ModalBridgeForce::solveQuasiStatic(BridgeCouplingCache& c, const RailForces
             change = std::max({change, std::abs(z.w_m - c.stiff_u[2 * i]), std::abs(y.w_m - c.stiff_u[2 * i + 1])});
             size = std::max({size, std::abs(z.w_m), std::abs(y.w_m)});
             c.stiff_u.segment<2>(2 * i) << z.w_m, y.w_m;
-            // The bowl moving with the wheel; the loads' own rate is left out (quasi-static).
-            c.stiff_v.segment<2>(2 * i) << speed_m_s_ * z.slope, speed_m_s_ * y.slope;
+            // The rail under a moving wheel, Phi(x_i) q: its rate is Phi(x_i) qdot + v Phi'(x_i) q.
+            c.stiff_v.segment<2>(2 * i) << rail.calcVertical(c.points[i], c.stiff_qdot).w_m + speed_m_s_ * z.slope,
+                rail.calcLateral(c.points[i], c.stiff_qdot).w_m + speed_m_s_ * y.slope;
         }
         if (change <= kQuasiStaticTolerance * size) return;
         if (pass == kQuasiStaticMaxPasses)
@@ -304,9 +306,12 @@ void ModalBridgeForce::calcHeldForces(const SimTK::State& s,
                                  forces_.updCacheEntry(s, cache_)).upd();
     findPoints(s, c.points);
     calcRailMotion(c.points, getModalCoordinates(s), getModalVelocities(s), c.rail_u, c.rail_v, c.rail_convective_a);
+    c.modal_force.setZero();
     if (stiff_) {
-        // Trial passes: the springs' forces on the rail with the rail lowered by
-        // the stiff modes, their forces on the bogies discarded.
+        // Trial passes: the springs' forces with the rail lowered by the stiff
+        // modes, their forces on the bogies set apart. The last pass's forces
+        // are the ones applied: its iterate is within kQuasiStaticTolerance of
+        // the converged one.
         solveQuasiStatic(c, [&] {
             c.trial_u = c.rail_u + c.stiff_u;
             c.trial_v = c.rail_v + c.stiff_v;
@@ -319,10 +324,15 @@ void ModalBridgeForce::calcHeldForces(const SimTK::State& s,
                                   c.rail_forces_N.segment(rows.first, rows.count), c.held);
             }
         });
+        body_forces += c.trial_body_forces;
         c.rail_u += c.stiff_u;
         c.rail_v += c.stiff_v;
+        for (int i = 0; i < getWheelCount(); ++i)
+            rail_.addWheelLoad(c.points[i], wheels_[i].static_load_N, c.rail_forces_N[2 * i],
+                               c.rail_forces_N[2 * i + 1], c.modal_force);
+        forces_.markCacheValueRealized(s, cache_);
+        return;
     }
-    c.modal_force.setZero();
     // Vehicle by vehicle, the rail's load read from the shapes just used for its motion.
     for (int v = 0; v < held_->getVehicleCount(); ++v) {
         const HeldWheelsets::Rows rows = held_->getRows(v);
@@ -339,6 +349,9 @@ void ModalBridgeForce::calcHeldForces(const SimTK::State& s,
 
 void ModalBridgeForce::calcQuasiStaticCoordinates(const SimTK::State& s, Eigen::VectorXd& q) const {
     if (!stiff_) throw std::logic_error("ModalBridgeForce: no modes are kept quasi-statically");
+    // From the wheel loads with the wheelsets' inertia, which the wheels' own
+    // pass could not have (it precedes the modal accelerations): the better
+    // estimate of what the stiff modes carry.
     const BridgeCouplingCache& c = getCouplingCache(s);
     const WheelForces& w = getWheelForces(s);
     Eigen::VectorXd load(2 * getWheelCount());
@@ -383,6 +396,7 @@ void ModalBridgeForce::calcHeldModalAccelerations(const SimTK::State& s, Carried
 }
 
 SimTK::Real ModalBridgeForce::calcPotentialEnergy(const SimTK::State& s) const {
+    if (stiff_) throw std::logic_error("ModalBridgeForce: no energy with quasi-static modes (they are not states)");
     const ModalView q = getModalCoordinates(s);
     double e = 0.5 * omega2_.dot(q.cwiseAbs2());
     if (held_) {
@@ -406,6 +420,7 @@ SimTK::Real ModalBridgeForce::calcPotentialEnergy(const SimTK::State& s) const {
 }
 
 double ModalBridgeForce::calcBridgeKineticEnergy(const SimTK::State& s) const {
+    if (stiff_) throw std::logic_error("ModalBridgeForce: no energy with quasi-static modes (they are not states)");
     const ModalView qdot = getModalVelocities(s);
     double e = 0.5 * qdot.squaredNorm();
     if (!held_) return e;

@@ -62,7 +62,7 @@ struct BridgeCouplingCache {
     // Quasi-static modes: their coordinates, the rail's displacement and
     // velocity under the wheels from them (z, y rows), the loads on the
     // rail that make them, and a held run's trial motion and body forces.
-    Eigen::VectorXd stiff_q, stiff_u, stiff_v, rail_load_N, trial_u, trial_v;
+    Eigen::VectorXd stiff_q, stiff_qdot, stiff_u, stiff_v, rail_load_N, trial_u, trial_v;
     SimTK::Vector_<SimTK::SpatialVec> trial_body_forces;
 };
 
@@ -100,7 +100,8 @@ public:
     const WheelForces& getWheelForces(const SimTK::State& s) const;            // Stage::Acceleration
     double findWheelX(const SimTK::State& s, int wheel) const;
     // The bridge's kinetic energy, with that of the wheelsets it carries when
-    // held (their motion includes the track's irregularity).
+    // held (their motion includes the track's irregularity). The energies are
+    // the integrated system's: std::logic_error with quasi-static modes.
     double calcBridgeKineticEnergy(const SimTK::State& s) const;
     int getModeCount() const { return omega2_.size(); }
     int getWheelCount() const { return wheels_.size(); }

@@ -35,4 +35,13 @@ void QuasiStaticModes::calcCoordinates(const std::vector<RailShapes::Point>& poi
     q.array() *= inverse_omega2_.array();
 }
 
+void QuasiStaticModes::calcConvectiveRate(const std::vector<RailShapes::Point>& points,
+                                          const Eigen::VectorXd& rail_load_N, double speed_m_s,
+                                          Eigen::VectorXd& qdot) const {
+    qdot.setZero(getModeCount());
+    for (size_t i = 0; i < points.size(); ++i)
+        rail_.addLoadSlope(points[i], rail_load_N[2 * i + 1], rail_load_N[2 * i], qdot);
+    qdot.array() *= speed_m_s * inverse_omega2_.array();
+}
+
 }  // namespace tb

@@ -44,6 +44,10 @@ public:
     // rows z (up) and y (left) per wheel, as ModalBridgeForce keeps them.
     void calcCoordinates(const std::vector<RailShapes::Point>& points, const Eigen::VectorXd& rail_load_N,
                          Eigen::VectorXd& q) const;
+    // Their rate as the same loads move along the rails at speed_m_s (the
+    // loads' own rate left out): qdot = Omega^-2 v (d Phi / dx)^T f.
+    void calcConvectiveRate(const std::vector<RailShapes::Point>& points, const Eigen::VectorXd& rail_load_N,
+                            double speed_m_s, Eigen::VectorXd& qdot) const;
 
 private:
     std::vector<int> modes_;

@@ -67,4 +67,12 @@ void RailShapes::addLoad(const Point& p, double fy_N, double fz_N, Eigen::Vector
                              (a2 * fy_N) * L.col(k + 1);
 }
 
+void RailShapes::addLoadSlope(const Point& p, double fy_N, double fz_N, Eigen::VectorXd& modal_rate) const {
+    if (!p.isOnLine()) return;
+    const int k = p.segment.node;
+    const Eigen::MatrixXd &V = vertical_[p.line], &L = lateral_[p.line];
+    const double a = p.inverse_length_1_m;
+    modal_rate.noalias() += (a * fz_N) * (V.col(k + 1) - V.col(k)) + (a * fy_N) * (L.col(k + 1) - L.col(k));
+}
+
 }  // namespace tb

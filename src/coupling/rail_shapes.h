@@ -54,6 +54,8 @@ public:
     // modal_force += Phi^T f for a force (fy, fz) on the rail at the point
     // (y left, z up), spread over the segment's two nodes by eq. (12).
     void addLoad(const Point& p, double fy_N, double fz_N, Eigen::VectorXd& modal_force) const;
+    // modal_rate += (d Phi / dx)^T f: how Phi^T f changes per metre the load moves along the rail.
+    void addLoadSlope(const Point& p, double fy_N, double fz_N, Eigen::VectorXd& modal_rate) const;
     // What a wheel puts on the rail: its static load and the rail's dynamic
     // force on the wheel (fz up, fy left), reversed.
     void addWheelLoad(const Point& p, double static_load_N, double fz_N, double fy_N,

@@ -36,7 +36,7 @@ std::string findBadState(const SimTK::State& s, const TrainOnBridge& system) {
     const Eigen::VectorXd q = bridge.getModalCoordinates(s), qdot = bridge.getModalVelocities(s);
     for (int i = 0; i < q.size(); ++i)
         if (!std::isfinite(q[i]) || !std::isfinite(qdot[i]))
-            return "bridge mode " + std::to_string(i + 1);
+            return "bridge mode " + std::to_string(system.getIntegratedModes()[i] + 1);
     // NQ and NU differ where a mobilizer's orientation is a quaternion.
     for (int i = 0; i < s.getNQ(); ++i)
         if (!std::isfinite(s.getQ()[i])) return "vehicle coordinate q" + std::to_string(i) + " (Simbody index)";

@@ -178,13 +178,38 @@ TEST(MonolithicSolver, StiffModesKeptQuasiStaticallyFreeTheStepAndChangeNoPeak) 
     };
     const std::vector<double> pa = peaks(a), pref = peaks(ref);
     const char* names[] = {"midspan_displacement", "midspan_acceleration_30hz", "body_acceleration", "wheel_load_change"};
+    // Measured +4.7e-5, -8.6e-5, -0.025%, -0.13%: about 3x each (the stiff
+    // modes carry 0.2% of the midspan deflection: leaving them out fails the first).
+    const double tolerance[] = {1.5e-4, 3e-4, 1e-3, 4e-3};
     for (int i = 0; i < 4; ++i) {
         RecordProperty(std::string(names[i]) + "_ratio", std::to_string(pa[i] / pref[i]));
-        EXPECT_NEAR(pa[i] / pref[i], 1, 4e-3) << names[i];  // measured within 0.13%
+        EXPECT_NEAR(pa[i] / pref[i], 1, tolerance[i]) << names[i];
     }
+    // Mode 5 (119 Hz) itself: its quasi-static coordinate against its integrated history.
+    const double mode5 = (a.q.col(4) - ref.q.col(4)).cwiseAbs().maxCoeff() / ref.q.col(4).cwiseAbs().maxCoeff();
+    RecordProperty("mode5_worst_difference_of_peak", std::to_string(mode5));
+    EXPECT_LT(mode5, 0.07);  // measured 2.3%
     RecordProperty("steps_split", std::to_string(a.steps));
     RecordProperty("steps_integrated", std::to_string(b.steps));
     EXPECT_LT(3 * a.steps, b.steps);
+}
+
+TEST(MonolithicSolver, StiffModesUnderAContactSpringChangeNoPeak) {
+    // The same split under the Hertz contact (5 kg wheelset): the stiff
+    // modes' response and the spring's compression solved together by the
+    // fixed point, against every mode integrated.
+    const ModalBridge beam = makeBeam(0.025);
+    const Train train = readTestTrain("quarter_car_train.toml");
+    RunSettings split = makeSettings(ContactLaw::Hertz), integrated = split;
+    split.integrator.quasi_static_above_hz = 100;
+    const Results a = runMonolithic(train, beam, split), b = runMonolithic(train, beam, integrated);
+    ASSERT_EQ(a.quasi_static_modes, 6);
+    const Peaks pa = calcPeaks(a, beam), pb = calcPeaks(b, beam);
+    RecordProperty("midspan_ratio", std::to_string(pa.midspan_m / pb.midspan_m));
+    RecordProperty("body_acceleration_ratio", std::to_string(pa.body_mps2 / pb.body_mps2));
+    // Measured +3e-6 and +1.3e-4.
+    EXPECT_NEAR(pa.midspan_m / pb.midspan_m, 1, 2e-5);
+    EXPECT_NEAR(pa.body_mps2 / pb.body_mps2, 1, 5e-4);
 }
 
 // At rest on the undamped beam, put down on it unloaded: the static loads'
