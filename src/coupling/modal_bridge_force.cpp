@@ -306,44 +306,37 @@ void ModalBridgeForce::calcHeldForces(const SimTK::State& s,
                                  forces_.updCacheEntry(s, cache_)).upd();
     findPoints(s, c.points);
     calcRailMotion(c.points, getModalCoordinates(s), getModalVelocities(s), c.rail_u, c.rail_v, c.rail_convective_a);
-    c.modal_force.setZero();
+    // The springs' forces for the rail's motion (u, v), vehicle by vehicle:
+    // on the bogies into `on_bodies`, on the rail into c.rail_forces_N.
+    auto calcSprings = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                           SimTK::Vector_<SimTK::SpatialVec>& on_bodies) {
+        for (int k = 0; k < held_->getVehicleCount(); ++k) {
+            const HeldWheelsets::Rows rows = held_->getRows(k);
+            held_->calcForces(k, s, matter_, u.segment(rows.first, rows.count), v.segment(rows.first, rows.count),
+                              c.rail_convective_a.segment(rows.first, rows.count), on_bodies,
+                              c.rail_forces_N.segment(rows.first, rows.count), c.held);
+        }
+    };
     if (stiff_) {
-        // Trial passes: the springs' forces with the rail lowered by the stiff
-        // modes, their forces on the bogies set apart. The last pass's forces
-        // are the ones applied: its iterate is within kQuasiStaticTolerance of
-        // the converged one.
+        // Trial passes with the rail lowered by the stiff modes, their forces
+        // on the bogies set apart. The last pass's forces are the ones
+        // applied: its iterate is within kQuasiStaticTolerance of the converged one.
         solveQuasiStatic(c, [&] {
             c.trial_u = c.rail_u + c.stiff_u;
             c.trial_v = c.rail_v + c.stiff_v;
             c.trial_body_forces.setToZero();
-            for (int v = 0; v < held_->getVehicleCount(); ++v) {
-                const HeldWheelsets::Rows rows = held_->getRows(v);
-                held_->calcForces(v, s, matter_, c.trial_u.segment(rows.first, rows.count),
-                                  c.trial_v.segment(rows.first, rows.count),
-                                  c.rail_convective_a.segment(rows.first, rows.count), c.trial_body_forces,
-                                  c.rail_forces_N.segment(rows.first, rows.count), c.held);
-            }
+            calcSprings(c.trial_u, c.trial_v, c.trial_body_forces);
         });
         body_forces += c.trial_body_forces;
         c.rail_u += c.stiff_u;
         c.rail_v += c.stiff_v;
-        for (int i = 0; i < getWheelCount(); ++i)
-            rail_.addWheelLoad(c.points[i], wheels_[i].static_load_N, c.rail_forces_N[2 * i],
-                               c.rail_forces_N[2 * i + 1], c.modal_force);
-        forces_.markCacheValueRealized(s, cache_);
-        return;
+    } else {
+        calcSprings(c.rail_u, c.rail_v, body_forces);
     }
-    // Vehicle by vehicle, the rail's load read from the shapes just used for its motion.
-    for (int v = 0; v < held_->getVehicleCount(); ++v) {
-        const HeldWheelsets::Rows rows = held_->getRows(v);
-        held_->calcForces(v, s, matter_, c.rail_u.segment(rows.first, rows.count),
-                          c.rail_v.segment(rows.first, rows.count),
-                          c.rail_convective_a.segment(rows.first, rows.count), body_forces,
-                          c.rail_forces_N.segment(rows.first, rows.count), c.held);
-        for (int i = rows.getFirstWheel(); i < rows.getEndWheel(); ++i)
-            rail_.addWheelLoad(c.points[i], wheels_[i].static_load_N, c.rail_forces_N[2 * i],
-                               c.rail_forces_N[2 * i + 1], c.modal_force);
-    }
+    c.modal_force.setZero();
+    for (int i = 0; i < getWheelCount(); ++i)
+        rail_.addWheelLoad(c.points[i], wheels_[i].static_load_N, c.rail_forces_N[2 * i], c.rail_forces_N[2 * i + 1],
+                           c.modal_force);
     forces_.markCacheValueRealized(s, cache_);
 }
 
