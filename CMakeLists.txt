@@ -17,6 +17,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 option(TRAINBRIDGE_WERROR "Treat compiler warnings as errors" OFF)
 option(TRAINBRIDGE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TRAINBRIDGE_TESTS "Build the tests" ON)
+option(TRAINBRIDGE_FUZZ "Build the libFuzzer harnesses (clang; tools/fuzz)" OFF)
 # EIGEN_NO_DEBUG keeps Eigen fast outside Debug, but not under the sanitizers:
 # there Eigen's size and index assertions catch a wrong size before it writes
 # out of bounds.
@@ -53,9 +54,21 @@ if(TRAINBRIDGE_SANITIZE)
     -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(trainbridge_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+# The fuzz build: every object instrumented for libFuzzer's coverage and
+# checked by both sanitizers.
+if(TRAINBRIDGE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TRAINBRIDGE_FUZZ needs clang (tools/fuzz sets CXX=clang++)")
+  endif()
+  target_compile_options(trainbridge_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+    -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(trainbridge_warnings INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_subdirectory(src)
 if(TRAINBRIDGE_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(TRAINBRIDGE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

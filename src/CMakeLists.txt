@@ -104,8 +104,9 @@ target_link_libraries(trainbridge_core
   PRIVATE ${urdfdom_LIBRARIES} PkgConfig::TINYXML
   PUBLIC tomlplusplus::tomlplusplus Threads::Threads)
 
-add_executable(trainbridge
-  cli/main.cpp
+# The commands, in a library of their own so that the fuzz harnesses run them in process.
+add_library(trainbridge_cli STATIC
+  cli/command_line.cpp
   cli/run_command.cpp
   cli/compare_command.cpp
   cli/sweep_command.cpp
@@ -118,6 +119,9 @@ add_executable(trainbridge
   cli/irregularity_command.cpp
   cli/campaign_command.cpp
 )
-target_link_libraries(trainbridge PRIVATE trainbridge_core CLI11::CLI11
+target_link_libraries(trainbridge_cli PUBLIC trainbridge_core CLI11::CLI11
   nlohmann_json::nlohmann_json)
+
+add_executable(trainbridge cli/main.cpp)
+target_link_libraries(trainbridge PRIVATE trainbridge_cli)
 set_target_properties(trainbridge PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -104,3 +104,4 @@ trainbridge_test(campaign_tests
   campaign/en1991_dynamics_test.cpp
   campaign/campaign_test.cpp
   SLOW Campaign.AVehicleTrainRunsWithItsSolverAndReportsItsCarBodies)
+add_subdirectory(fuzz)

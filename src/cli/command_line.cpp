@@ -1,0 +1,75 @@
+#include "cli/command_line.h"
+
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "io/input_error.h"
+#include "io/output_error.h"
+#include "solvers/run_settings.h"
+
+#include <iostream>
+#include <new>
+
+namespace tb::cli {
+
+int runGuarded(const std::function<void()>& work) {
+    // A command that has already said what went wrong throws CommandFailed with its code.
+    try {
+        work();
+    } catch (const CommandFailed& e) {
+        return e.exit_code;
+    } catch (const InputError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const SimulationDiverged& e) {
+        std::cerr << "error: " << e.what() << "; nothing written\n";
+        return kExitDiverged;
+    } catch (const OutputError& e) {
+        std::cerr << "error: cannot write " << e.what() << "\n";
+        return kExitOutputFailed;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "internal error: out of memory (an input's size that no check caught: "
+                     "please report the command and its input files)\n";
+        return kExitInternalError;
+    } catch (const std::exception& e) {
+        std::cerr << "internal error: " << e.what()
+                  << " (a bug: please report the command and its input files)\n";
+        return kExitInternalError;
+    }
+    return kExitOk;
+}
+
+int runCommandLine(int argc, const char* const* argv) {
+    CLI::App app{"trainbridge: railway train-bridge dynamic interaction (Simbody)"};
+    app.require_subcommand(1);
+    addRunCommand(app);
+    addCompareCommand(app);
+    addSweepCommand(app);
+    addVehicleModesCommand(app);
+    addTrainInfoCommand(app);
+    addBridgeModesCommand(app);
+    addOmaCommand(app);
+    addAmbientCommand(app);
+    addComfortCommand(app);
+    addIrregularityCommand(app);
+    addCampaignCommand(app);
+    int code = kExitOk;
+    const int parsed = runGuarded([&] {
+        try {
+            app.parse(argc, argv);
+        } catch (const CLI::Success& e) {
+            code = app.exit(e);
+        } catch (const CLI::ParseError& e) {
+            app.exit(e);
+            code = kExitBadInput;
+        }
+    });
+    return parsed != kExitOk ? parsed : code;
+}
+
+int runCommandLine(const std::vector<std::string>& args) {
+    std::vector<const char*> argv{"trainbridge"};
+    for (const std::string& a : args) argv.push_back(a.c_str());
+    return runCommandLine(static_cast<int>(argv.size()), argv.data());
+}
+
+}  // namespace tb::cli
