@@ -2,6 +2,7 @@
 add_library(trainbridge_core STATIC
   io/toml_reader.cpp
   io/atomic_file.cpp
+  io/output_set.cpp
   vehicle/vehicle_spec.cpp
   vehicle/urdf_reader.cpp
   vehicle/consist.cpp

@@ -1,7 +1,7 @@
 #include "campaign/case_store.h"
 
 #include "io/atomic_file.h"
-#include "io/input_error.h"
+#include "io/output_error.h"
 
 #include <filesystem>
 #include <fstream>
@@ -12,7 +12,7 @@ CaseStore::CaseStore(std::string dir) : dir_(std::move(dir) + "/cases") {
     std::error_code ec;
     std::filesystem::create_directories(dir_, ec);
     if (ec || !std::filesystem::is_directory(dir_))
-        throw InputError(dir_, 0, "cannot create the campaign's case directory: " + ec.message());
+        throw OutputError(dir_, "cannot create the campaign's case directory: " + ec.message());
 }
 
 std::optional<nlohmann::json> CaseStore::find(const CampaignCase& c) const {

@@ -40,7 +40,7 @@ void runAmbient(const Options& o) {
     const Eigen::MatrixXd y = simulateAmbient(b, a);
 
     if (std::filesystem::path(o.output).has_parent_path())
-        std::filesystem::create_directories(std::filesystem::path(o.output).parent_path());
+        makeOutputDirectory(std::filesystem::path(o.output).parent_path().string());
     writeFileAtomically(o.output, "the records", [&](std::ostream& out) {
         out << "time_s";
         for (const std::string& c : a.channels) out << "," << c;

@@ -5,16 +5,18 @@
 #include "bridge/bridge_loader.h"
 #include "bridge/fe_assembly.h"
 #include "bridge/fe_model_reader.h"
-#include "bridge/modal_table.h"
 #include "bridge/modal_solver.h"
+#include "bridge/modal_table.h"
 #include "bridge/mode_checks.h"
-#include "bridge/viaduct_mode_shapes.h"
 #include "bridge/viaduct_modal_bridge.h"
+#include "bridge/viaduct_mode_shapes.h"
 #include "bridge/viaduct_model.h"
 #include "bridge/viaduct_modes.h"
 #include "bridge/viaduct_table1.h"
 #include "common/units.h"
 #include "io/input_error.h"
+#include "io/output_error.h"
+#include "io/output_set.h"
 
 #include <nlohmann/json.hpp>
 #include <unsupported/Eigen/SparseExtra>
@@ -124,14 +126,14 @@ void runBridgeModes(const Options& o) {
     const std::vector<ViaductModeShape>& shapes = m.shapes;
     if (!o.export_dir.empty()) {
         // Matrix Market "symmetric" files hold the lower triangle only.
-        std::error_code ec;
-        std::filesystem::create_directories(o.export_dir, ec);
+        OutputSet out(o.export_dir);
         for (const auto& [name, A] : {std::pair{"K", &sys.K}, std::pair{"M", &sys.M}}) {
             const Eigen::SparseMatrix<double> lower = A->triangularView<Eigen::Lower>();
-            const std::string path = o.export_dir + "/" + name + ".mtx";
-            if (ec || !Eigen::saveMarket(lower, path, Eigen::Symmetric))
-                throw InputError(path, 0, "cannot write the matrix file (--export-matrices)");
+            const std::string path = out.getDir() + "/" + name + ".mtx";
+            if (!Eigen::saveMarket(lower, path, Eigen::Symmetric))
+                throw OutputError(o.export_dir + "/" + name + ".mtx", "cannot write the matrix file (--export-matrices)");
         }
+        out.commit();
     }
     const Eigen::VectorXd f = sol.omega2.cwiseSqrt() / kTwoPi;
     // The proof of the solve: residuals and M-orthonormality of what came out.

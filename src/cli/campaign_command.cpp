@@ -5,6 +5,8 @@
 #include "campaign/campaign_mpi.h"
 #endif
 #include "io/input_error.h"
+#include "io/output_error.h"
+#include "io/output_set.h"
 #include "output/campaign_outputs.h"
 
 #include <unistd.h>
@@ -78,7 +80,9 @@ void printBridges(const CampaignPlan& plan) {
 
 void writeAndReport(const CampaignPlan& plan, const std::vector<nlohmann::json>& records, const std::string& dir) {
     const nlohmann::json summary = summariseCampaign(plan, records);
-    writeCampaignOutputs(plan, records, summary, dir);
+    OutputSet out(dir);
+    writeCampaignOutputs(plan, records, summary, out.getDir());
+    out.commit();
     const nlohmann::json& n = summary["cases"];
     std::cerr << "  " << n["ok"] << " cases ok, " << n["diverged"] << " diverged, " << n["failed"]
               << " failed; results in " << dir << "/campaign.json and cases.csv\n";
@@ -112,9 +116,11 @@ int runAgreedStep(const MpiSession& mpi, const Step& step) {
     try {
         step();
     } catch (const InputError& e) {
-        status = 2, why = std::string("error: ") + e.what();
+        status = kExitBadInput, why = std::string("error: ") + e.what();
+    } catch (const OutputError& e) {
+        status = kExitOutputFailed, why = std::string("error: cannot write ") + e.what();
     } catch (const std::exception& e) {
-        status = 1, why = std::string("internal error: ") + e.what();
+        status = kExitInternalError, why = std::string("internal error: ") + e.what();
     }
     const int agreed = agreeOnStatus(status);
     const int first = broadcastStatus(status);

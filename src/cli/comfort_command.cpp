@@ -8,6 +8,7 @@
 #include "common/named_enum.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
+#include "io/output_set.h"
 #include "oma/records_reader.h"
 #include "output/comfort_summary.h"
 #include "output/run_outputs.h"
@@ -105,10 +106,11 @@ void runComfort(const Options& o) {
     }
     j["points"] = calcPointsJson(channels, weighted, fs);
 
-    std::filesystem::create_directories(o.out_dir);
-    writeFileAtomically(o.out_dir + "/comfort.json", "the comfort indices",
+    OutputSet set(o.out_dir);
+    writeFileAtomically(set.getDir() + "/comfort.json", "the comfort indices",
                         [&](std::ostream& out) { out << j.dump(1) << "\n"; });
-    writeThirdOctave(o.out_dir + "/third_octave.csv", fs, records);
+    writeThirdOctave(set.getDir() + "/third_octave.csv", fs, records);
+    set.commit();
 
     std::printf("%s: %zu acceleration channels, %ld samples at %g Hz\n\n", o.records.c_str(),
                 channels.size(), static_cast<long>(rec.data.cols()), fs);

@@ -3,6 +3,7 @@
 
 #include "bridge/modal_bridge.h"
 #include "campaign/campaign_plan.h"
+#include "cli/exit_codes.h"
 #include "scenario/scenario.h"
 #include "solvers/results.h"
 #include "vehicle/consist.h"
@@ -13,7 +14,7 @@ namespace tb::cli {
 
 // Thrown by a command that has said what went wrong and ends with this exit code.
 struct CommandFailed {
-    int exit_code;
+    int exit_code;  // cli/exit_codes.h
 };
 
 void addRunCommand(CLI::App& app);

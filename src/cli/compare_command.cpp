@@ -1,7 +1,8 @@
 #include "cli/commands.h"
 
-#include "output/compare_outputs.h"
 #include "common/units.h"
+#include "io/output_set.h"
+#include "output/compare_outputs.h"
 #include "output/run_outputs.h"
 #include "scenario/scenario_bridge.h"
 #include "scenario/scenario_track.h"
@@ -35,8 +36,10 @@ void compare(const Options& o) {
         runs.push_back(runScenarioSolver(rough || !s.run.irregularity ? s : smooth, solver.value, train, bridge, "compare"));
         std::cerr << "\r  " << solver.name << ": " << runs.back().wall_time_s << " s of wall time\n";
     }
-    writeCompareOutputs(runs, bridge, s.output, s.file, o.output_dir);
-    if (s.run.irregularity) writeIrregularity(*s.run.irregularity, o.output_dir);
+    OutputSet out(o.output_dir);
+    writeCompareOutputs(runs, bridge, s.output, s.file, out.getDir());
+    if (s.run.irregularity) writeIrregularity(*s.run.irregularity, out.getDir());
+    out.commit();
     std::cerr << "  results in " << o.output_dir << "/compare.json\n";
 }
 

@@ -46,11 +46,11 @@ std::pair<double, double> parseBand(const std::string& text) {
         if (used != text.size() - colon - 1) throw std::invalid_argument(text);
     } catch (const std::exception&) {
         std::cerr << "error: --band-m '" << text << "': expected SHORTEST:LONGEST wavelengths in m, e.g. 1:80\n";
-        throw CommandFailed{2};
+        throw CommandFailed{kExitBadInput};
     }
     if (!(lo > 0 && hi > lo && std::isfinite(hi))) {
         std::cerr << "error: --band-m " << text << ": expected 0 < shortest < longest wavelength\n";
-        throw CommandFailed{2};
+        throw CommandFailed{kExitBadInput};
     }
     return {lo, hi};
 }
@@ -78,7 +78,7 @@ void run(const Options& o) {
     const std::optional<TrackSpectrum> spectrum = findNamed(kTrackSpectrumNames, o.spectrum);
     if (!spectrum) {
         std::cerr << "error: --spectrum '" << o.spectrum << "': expected " << listNames(kTrackSpectrumNames) << "\n";
-        throw CommandFailed{2};
+        throw CommandFailed{kExitBadInput};
     }
     const auto [lo, hi] = parseBand(o.band);
     ProfileRequest request;
@@ -94,10 +94,10 @@ void run(const Options& o) {
         samples = makeRandomProfile(request);
     } catch (const std::invalid_argument& e) {
         std::cerr << "error: " << e.what() << "\n";
-        throw CommandFailed{2};
+        throw CommandFailed{kExitBadInput};
     }
     const std::filesystem::path parent = std::filesystem::path(o.output).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent);
+    if (!parent.empty()) makeOutputDirectory(parent.string());
     writeFileAtomically(o.output, "the irregularity profile", [&](std::ostream& f) { writeProfileCsv(f, samples); });
     if (!o.target_psd.empty()) writeTargetPsd(o.target_psd, *spectrum, lo, hi);
     IrregularitySettings described;

@@ -3,6 +3,7 @@
 #include "bridge/bridge_loader.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
+#include "io/output_set.h"
 #include "oma/model_matching.h"
 #include "oma/record_window.h"
 #include "oma/records_reader.h"
@@ -79,7 +80,7 @@ void writeJson(const nlohmann::json& j, const std::string& path) {
 
 void writeModes(const Options& o, const Records& rec, double fs,
                 const std::vector<IdentifiedMode>& modes, const std::vector<ModelMatch>& matches,
-                const ModalBridge& bridge) {
+                const ModalBridge& bridge, const std::string& dir) {
     nlohmann::json j;
     j["records"] = o.records;
     j["fs_hz"] = fs;
@@ -102,11 +103,11 @@ void writeModes(const Options& o, const Records& rec, double fs,
                              {"mac", best.mac}};
         j["modes"].push_back(mode);
     }
-    writeJson(j, o.out_dir + "/modes.json");
+    writeJson(j, dir + "/modes.json");
 }
 
-void writeStabilisation(const Options& o, double fs, const SsiResult& result,
-                        const StabilityCriteria& c) {
+void writeStabilisation(double fs, const SsiResult& result, const StabilityCriteria& c,
+                        const std::string& dir) {
     nlohmann::json diagram = nlohmann::json::array();
     for (const auto& order : calcStability(result, c))
         for (const StablePole& p : order)
@@ -114,7 +115,7 @@ void writeStabilisation(const Options& o, double fs, const SsiResult& result,
                                {"frequency_hz", p.pole.frequency_hz},
                                {"damping_ratio", p.pole.damping_ratio},
                                {"stable", p.stable}});
-    writeJson({{"fs_hz", fs}, {"poles", diagram}}, o.out_dir + "/stabilisation.json");
+    writeJson({{"fs_hz", fs}, {"poles", diagram}}, dir + "/stabilisation.json");
 }
 
 void printModes(const Options& o, const Records& rec, long samples, double fs, const SsiOptions& s,
@@ -158,9 +159,10 @@ void runOma(const Options& o) {
     ModalBridge bridge;
     const std::vector<ModelMatch> matches = matchModel(o, rec, modes, bridge);
 
-    std::filesystem::create_directories(o.out_dir);
-    writeModes(o, rec, fs, modes, matches, bridge);
-    writeStabilisation(o, fs, result, c);
+    OutputSet out(o.out_dir);
+    writeModes(o, rec, fs, modes, matches, bridge, out.getDir());
+    writeStabilisation(fs, result, c, out.getDir());
+    out.commit();
     printModes(o, rec, static_cast<long>(data.cols()), fs, s, modes, matches, bridge);
 }
 

@@ -1,8 +1,9 @@
 #include "cli/commands.h"
 
-#include "io/input_error.h"
-#include "output/run_outputs.h"
 #include "common/units.h"
+#include "io/input_error.h"
+#include "io/output_set.h"
+#include "output/run_outputs.h"
 #include "scenario/scenario_bridge.h"
 #include "scenario/scenario_run.h"
 #include "scenario/scenario_track.h"
@@ -30,8 +31,10 @@ void run(const Options& o) {
     s.run.irregularity = makeScenarioIrregularity(s, train, bridge, s.run.placement.speed_m_s);
     std::cerr << "  track: " << describeIrregularity(s.irregularity) << "\n";
     const Results r = runScenarioSolver(s, s.solver, train, bridge, "run");
-    writeRunOutputs(r, bridge, s.output, o.output_dir);
-    if (s.run.irregularity) writeIrregularity(*s.run.irregularity, o.output_dir);
+    OutputSet out(o.output_dir);
+    writeRunOutputs(r, bridge, s.output, out.getDir());
+    if (s.run.irregularity) writeIrregularity(*s.run.irregularity, out.getDir());
+    out.commit();
     std::cerr << "\r  simulated " << r.time_s[r.time_s.size() - 1] << " s in " << r.wall_time_s
               << " s of wall time; results in " << o.output_dir << "/\n";
 }
@@ -52,7 +55,7 @@ Results runScenarioSolver(const Scenario& s, SolverKind solver, const Train& tra
     } catch (const SimulationDiverged& e) {
         std::cerr << "\ntrainbridge " << command << ": " << getSolverName(solver) << ": " << e.what()
                   << "; nothing written\n";
-        throw CommandFailed{3};
+        throw CommandFailed{kExitDiverged};
     }
 }
 

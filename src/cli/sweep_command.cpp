@@ -1,6 +1,7 @@
 #include "cli/commands.h"
 
 #include "common/units.h"
+#include "io/output_set.h"
 #include "output/sweep_outputs.h"
 #include "scenario/scenario_track.h"
 #include "solvers/critical_speed.h"
@@ -26,13 +27,13 @@ void sweep(const Options& o) {
     if (!o.solver.empty()) s.solver = *findNamed(kSolverNames, o.solver);  // checked by addSolverOption
     if (o.to_kmh < o.from_kmh) {
         std::cerr << "error: --to-kmh " << o.to_kmh << " is below --from-kmh " << o.from_kmh << "\n";
-        throw CommandFailed{2};
+        throw CommandFailed{kExitBadInput};
     }
     const double count = countSpeeds(o.from_kmh, o.to_kmh, o.step_kmh);
     if (count > kMaxSpeeds) {
         std::cerr << "error: " << count << " speeds from --from-kmh, --to-kmh and --step-kmh; at most " << kMaxSpeeds
                   << "\n";
-        throw CommandFailed{2};
+        throw CommandFailed{kExitBadInput};
     }
     const std::vector<double> speeds = makeSpeeds(o.from_kmh, o.to_kmh, o.step_kmh);
     std::cerr << "trainbridge sweep: " << s.file << "\n  " << s.train_file << " over " << s.bridge_file << ", "
@@ -48,7 +49,7 @@ void sweep(const Options& o) {
             std::cerr << "trainbridge sweep: " << speeds[k] << " km/h " << records[k]["status"].get<std::string>()
                       << ": " << records[k]["reason"].get<std::string>()
                       << "; sweep.json not written (the speeds that ran are kept in " << o.output_dir << "/cases)\n";
-            throw CommandFailed{3};
+            throw CommandFailed{kExitDiverged};
         }
         summaries.push_back(records[k]["summary"]);
         std::fprintf(stderr, "  %6.1f km/h: %s %.4g mm (%.2f s)\n", speeds[k], point.c_str(),
@@ -61,7 +62,9 @@ void sweep(const Options& o) {
     const nlohmann::json j = summariseSweep(
         summaries, s.output.points.front(), bridge, l0,
         findCriticalSpeeds(l0, bridge, kmhToMs(o.from_kmh), kmhToMs(speeds.back())));
-    writeSweepOutputs(j, o.output_dir);
+    OutputSet out(o.output_dir);
+    writeSweepOutputs(j, out.getDir());
+    out.commit();
     std::cerr << "  largest " << j["resonance"]["point"].get<std::string>() << " displacement at "
               << j["resonance"]["speed_kmh"].get<double>() << " km/h; results in " << o.output_dir << "/sweep.json\n";
     // The study's eq. (14) beside the sweep's own resonance.

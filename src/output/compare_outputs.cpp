@@ -106,7 +106,7 @@ nlohmann::json compareRuns(const std::vector<Results>& runs, const ModalBridge& 
 void writeCompareOutputs(const std::vector<Results>& runs, const ModalBridge& bridge, const OutputSettings& o,
                          const std::string& scenario, const std::string& dir) {
     const Comparison c = calcComparison(runs, bridge, o, scenario);
-    std::filesystem::create_directories(dir);
+    makeOutputDirectory(dir);
     for (size_t a = 0; a < runs.size(); ++a) writeRunOutputs(runs[a], c.histories[a], o, dir + "/" + getSolverName(runs[a].solver));
     writeFileAtomically(dir + "/spectrum_" + o.findSpectrumPoint() + ".csv", "the acceleration spectra",
                         [&](std::ostream& f) {

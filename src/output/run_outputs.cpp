@@ -113,7 +113,7 @@ void writeThirdOctave(const std::string& path, double sample_rate_hz, const std:
 }
 
 void writeIrregularity(const IrregularityProfile& profile, const std::string& dir) {
-    std::filesystem::create_directories(dir);
+    makeOutputDirectory(dir);
     writeFileAtomically(dir + "/irregularity.csv", "the irregularity profile",
                         [&](std::ostream& f) { writeProfileCsv(f, profile.getSamples()); });
 }
@@ -124,7 +124,7 @@ void writeRunOutputs(const Results& r, const ModalBridge& b, const OutputSetting
 }
 
 void writeRunOutputs(const Results& r, const BridgeHistories& h, const OutputSettings& o, const std::string& dir) {
-    std::filesystem::create_directories(dir);
+    makeOutputDirectory(dir);
     std::vector<Series> bridge, records;
     for (const BridgeHistories::Point& p : h.points) {
         bridge.push_back({p.name + "_displacement_m", p.displacement});

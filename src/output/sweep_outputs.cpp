@@ -76,7 +76,7 @@ nlohmann::json summariseSweep(const std::vector<nlohmann::json>& summaries, cons
 }
 
 void writeSweepOutputs(const nlohmann::json& sweep, const std::string& dir) {
-    std::filesystem::create_directories(dir);
+    makeOutputDirectory(dir);
     std::vector<std::string> columns;
     std::vector<const nlohmann::json*> values;
     for (const char* group : {"points", "strains", "studs"})

@@ -6,6 +6,7 @@
 // a crash or a hang are findings (tools/fuzz, docs/development.md).
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +21,8 @@ struct Harness {
 };
 
 const std::vector<Harness>& getHarnesses();
+// gtest prints a harness by its name.
+inline void PrintTo(const Harness& h, std::ostream* os) { *os << h.name; }
 const Harness* findHarness(const std::string& name);
 
 struct Outcome {
