@@ -2,6 +2,7 @@
 add_library(trainbridge_core STATIC
   io/toml_reader.cpp
   io/atomic_file.cpp
+  io/input_file.cpp
   io/output_set.cpp
   vehicle/vehicle_spec.cpp
   vehicle/urdf_reader.cpp
@@ -108,6 +109,7 @@ target_link_libraries(trainbridge_core
 # The commands, in a library of their own so that the fuzz harnesses run them in process.
 add_library(trainbridge_cli STATIC
   cli/command_line.cpp
+  cli/option_checks.cpp
   cli/run_command.cpp
   cli/compare_command.cpp
   cli/sweep_command.cpp

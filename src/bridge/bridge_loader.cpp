@@ -8,6 +8,7 @@
 #include "bridge/viaduct_modes.h"
 #include "common/hash.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
 
 #include <filesystem>
 #include <fstream>
@@ -31,8 +32,7 @@ ModalBridge loadModalBridge(const std::string& path, const ModeRequest& request,
     case BridgeFileKind::CompositeViaduct: break;
     }
 
-    std::ifstream in(path);
-    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    const std::string text = readInputText(path, "the bridge model");
     const std::string key = hashText(text + "|" + std::to_string(request.count) + "|" +
                                      std::to_string(request.fmax_hz) + "|modal-file-1");
     const std::string cached = cache_dir + "/" + std::filesystem::path(path).stem().string() +

@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +34,7 @@ public:
     ModalBridge read(std::istream& in);
 
 private:
+    ModalBridge readDocument(const nlohmann::json& j);
     [[noreturn]] void fail(const std::string& what) const { throw InputError(path_, 0, what); }
     const nlohmann::json& require(const nlohmann::json& j, const char* key,
                                   const std::string& where) const {
@@ -62,10 +64,19 @@ private:
 ModalBridge ModalFileReader::read(std::istream& in) {
     nlohmann::json j;
     try {
-        in >> j;
-    } catch (const nlohmann::json::parse_error& e) {
+        j = nlohmann::json::parse(in);  // the whole file: nothing may follow the document
+    } catch (const nlohmann::json::exception& e) {
         fail(std::string("not valid JSON: ") + e.what());
     }
+    // A value of the wrong type where a name or a list is read.
+    try {
+        return readDocument(j);
+    } catch (const nlohmann::json::exception& e) {
+        fail(std::string("unexpected value: ") + e.what());
+    }
+}
+
+ModalBridge ModalFileReader::readDocument(const nlohmann::json& j) {
     if (require(j, "format", "the modal file") != kFormat)
         fail(std::string("not a modal file: 'format' must be \"") + kFormat + "\"");
     if (require(j, "version", "the modal file") != kVersion)
@@ -199,7 +210,9 @@ ModalBridge selectModes(const ModalBridge& b, const std::vector<int>& modes) {
     return s;
 }
 
-std::string formatModalText(const ModalBridge& b) {
+namespace {
+
+nlohmann::json toModalJson(const ModalBridge& b) {
     nlohmann::json j;
     j["format"] = kFormat;
     j["version"] = kVersion;
@@ -221,17 +234,19 @@ std::string formatModalText(const ModalBridge& b) {
     for (const RecoveryRow& r : b.outputs)
         j["outputs"].push_back({{"name", r.name}, {"quantity", r.quantity}, {"unit", r.unit},
                                 {"row", std::vector<double>(r.row.data(), r.row.data() + r.row.size())}});
-    return j.dump() + "\n";
+    return j;
 }
 
+}  // namespace
+
+std::string formatModalText(const ModalBridge& b) { return toModalJson(b).dump() + "\n"; }
+
 void writeModalFile(const ModalBridge& b, const std::string& path) {
-    const std::string text = formatModalText(b);
-    writeFileAtomically(path, "the modal file", [&](std::ostream& out) { out << text; });
+    writeJsonAtomically(path, "the modal file", toModalJson(b), -1);
 }
 
 ModalBridge readModalFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, 0, "cannot open the modal file");
+    std::istringstream in(readInputText(path, "the modal file"));
     return ModalFileReader(path).read(in);
 }
 

@@ -3,6 +3,7 @@
 #include "io/atomic_file.h"
 #include "io/csv_line.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
 
 #include <cmath>
 #include <cstdio>
@@ -21,8 +22,7 @@ struct Node {
 }  // namespace
 
 ModalBridge readModalTable(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, 0, "cannot open the modal table");
+    std::istringstream in(readInputText(path, "the modal table"));
     ModalBridge b;
     b.name = path;
     int modes = -1, line_no = 0;

@@ -5,6 +5,7 @@
 #include "common/hash.h"
 #include "common/units.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
 #include "scenario/default_scenario.h"
 #include "scenario/scenario_bridge.h"
 #include "scenario/scenario_track.h"
@@ -22,13 +23,7 @@ namespace {
 // format recomputes rather than misreads.
 constexpr int kCaseFormat = 1;
 
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, 0, "cannot open");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+std::string readText(const std::string& path) { return readInputText(path, "the file"); }
 
 // The base scenario as one bridge's cases use it: errors name the campaign's lines.
 Scenario makeBridgeScenario(const Campaign& c, const CampaignBridge& b) {

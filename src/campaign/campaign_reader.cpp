@@ -210,6 +210,8 @@ void CampaignReader::readSpeeds(const toml::table& root, Campaign& c) const {
     const double from = requirePositive(s, "from_kmh", "[speeds]");
     const double to = requirePositive(s, "to_kmh", "[speeds]");
     const double step = requirePositive(s, "step_kmh", "[speeds]");
+    if (to > kMaxSpeed_kmh)
+        fail(s.get("to_kmh"), "[speeds] to_kmh: expected at most " + std::to_string(static_cast<int>(kMaxSpeed_kmh)));
     if (to < from) fail(s.get("to_kmh"), "[speeds] to_kmh = " + std::to_string(to) + " is below from_kmh = " +
                                              std::to_string(from) + ": an empty range");
     const double count = countSpeeds(from, to, step);

@@ -1,5 +1,6 @@
 #include "cli/commands.h"
 
+#include "cli/option_checks.h"
 #include "bridge/bridge_loader.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
@@ -64,15 +65,15 @@ void addAmbientCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "ambient", "Synthetic ambient-vibration records of a bridge, in the layout oma reads");
     cmd->add_option("bridge", o->bridge, "Bridge (default bridge/sesia/sesia.toml)");
-    cmd->add_option("--duration", o->duration_s, "Length of the records (s)")->required();
-    cmd->add_option("--fs", o->fs_hz, "Sampling frequency (Hz)")->required();
+    cmd->add_option("--duration", o->duration_s, "Length of the records (s)")->required()->check(numberIn(0, 1e6, true));
+    cmd->add_option("--fs", o->fs_hz, "Sampling frequency (Hz)")->required()->check(numberIn(0, 1e6, true));
     cmd->add_option("--channels", o->channels, "Outputs, comma-separated, e.g. 2B08Z,2C06Z")
         ->required();
-    cmd->add_option("--noise", o->noise, "Measurement noise, as a share of each channel's RMS");
-    cmd->add_option("--seed", o->seed, "Random seed");
-    cmd->add_option("--modes", o->modes, "Modes of a solved bridge (default 300)");
-    cmd->add_option("--cache", o->cache_dir, "Modal cache directory (default out/cache)");
-    cmd->add_option("-o,--output", o->output, "Records file (default out/ambient.csv)");
+    cmd->add_option("--noise", o->noise, "Measurement noise, as a share of each channel's RMS")->check(numberIn(0, 10));
+    cmd->add_option("--seed", o->seed, "Random seed")->check(integerIn(0, 4294967295LL));
+    cmd->add_option("--modes", o->modes, "Modes of a solved bridge (default 300)")->check(integerIn(1, 100000));
+    cmd->add_option("--cache", o->cache_dir, "Modal cache directory (default out/cache)")->check(kNonEmptyPath);
+    cmd->add_option("-o,--output", o->output, "Records file (default out/ambient.csv)")->check(kNonEmptyPath);
     cmd->callback([o] { runAmbient(*o); });
 }
 

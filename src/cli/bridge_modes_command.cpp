@@ -1,5 +1,6 @@
 #include "cli/commands.h"
 
+#include "cli/option_checks.h"
 #include "bridge/analytic_bridge.h"
 #include "bridge/bridge_file.h"
 #include "bridge/bridge_loader.h"
@@ -208,11 +209,13 @@ void addBridgeModesCommand(CLI::App& app) {
     cmd->add_option("file", o->file,
                     "Bridge model (TOML, e.g. bridge/sesia/sesia.toml) or a modal table (.csv)")
         ->required();
-    auto* modes = cmd->add_option("--modes", o->modes, "The first N modes (default 300)");
-    cmd->add_option("--fmax", o->fmax_hz, "Every mode up to this frequency (Hz)")->excludes(modes);
+    auto* modes = cmd->add_option("--modes", o->modes, "The first N modes (default 300)")->check(integerIn(1, 100000));
+    cmd->add_option("--fmax", o->fmax_hz, "Every mode up to this frequency (Hz)")->excludes(modes)
+        ->check(numberIn(0, 1e5, true));
     cmd->add_flag("--json", o->json, "Print JSON");
     cmd->add_option("-o,--output", o->output,
-                    "Write the modal file (JSON) that solvers read, or a modal table (.csv)");
+                    "Write the modal file (JSON) that solvers read, or a modal table (.csv)")
+        ->check(kNonEmptyPath);
     cmd->add_option("--export-matrices", o->export_dir,
                     "Write K.mtx and M.mtx (Matrix Market) of the independent dofs to DIR");
     cmd->callback([o] { runBridgeModes(*o); });

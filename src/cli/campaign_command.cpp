@@ -1,5 +1,6 @@
 #include "cli/commands.h"
 
+#include "cli/option_checks.h"
 #include "campaign/campaign_runner.h"
 #ifdef TRAINBRIDGE_MPI
 #include "campaign/campaign_mpi.h"
@@ -213,7 +214,8 @@ void addCampaignCommand(CLI::App& app) {
     cmd->add_option("campaign", o->file, "Campaign file (TOML), e.g. bridge/sesia/campaign-hslm.toml")->required();
     cmd->add_option("-o,--output", o->output_dir,
                     "Output directory (default out/campaign); finished cases are "
-                    "kept in DIR/cases and reused when the campaign runs again");
+                    "kept in DIR/cases and reused when the campaign runs again")
+        ->check(kNonEmptyPath);
     cmd->add_option("-j,--jobs", o->threads, "Cases run at once (default: every core; under mpirun, one per rank)")
         ->check(CLI::Range(1, 1024));
     cmd->callback([o] { runCampaignCommand(*o); });

@@ -5,6 +5,7 @@
 // acceleration_mps2) and measured ones (v3_floor_centre_vertical_mps2) both do.
 #include "cli/commands.h"
 
+#include "cli/option_checks.h"
 #include "common/named_enum.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
@@ -107,8 +108,7 @@ void runComfort(const Options& o) {
     j["points"] = calcPointsJson(channels, weighted, fs);
 
     OutputSet set(o.out_dir);
-    writeFileAtomically(set.getDir() + "/comfort.json", "the comfort indices",
-                        [&](std::ostream& out) { out << j.dump(1) << "\n"; });
+    writeJsonAtomically(set.getDir() + "/comfort.json", "the comfort indices", j, 1);
     writeThirdOctave(set.getDir() + "/third_octave.csv", fs, records);
     set.commit();
 
@@ -145,11 +145,11 @@ void addComfortCommand(CLI::App& app) {
                     "Records: CSV (time_s, then channels named ..._vertical_mps2, _lateral_mps2, "
                     "_longitudinal_mps2) or UFF 58")
         ->required();
-    cmd->add_option("--fs", o->fs_hz, "Sampling frequency (Hz); from time_s when absent");
+    cmd->add_option("--fs", o->fs_hz, "Sampling frequency (Hz); from time_s when absent")->check(numberIn(0, 1e6, true));
     cmd->add_option("--vertical-weighting", o->vertical_weighting,
                     "Vertical weighting: Wb (EN 12299, default) or Wb_iso2631 (ISO 2631-4)")
         ->check(CLI::IsMember(getNames(kVerticalWeightingNames)));
-    cmd->add_option("-o,--output", o->out_dir, "Output directory (default out/comfort)");
+    cmd->add_option("-o,--output", o->out_dir, "Output directory (default out/comfort)")->check(kNonEmptyPath);
     cmd->callback([o] { runComfort(*o); });
 }
 

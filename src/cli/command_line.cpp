@@ -4,7 +4,7 @@
 #include "cli/exit_codes.h"
 #include "io/input_error.h"
 #include "io/output_error.h"
-#include "solvers/run_settings.h"
+#include "common/result_error.h"
 
 #include <iostream>
 #include <new>
@@ -20,7 +20,7 @@ int runGuarded(const std::function<void()>& work) {
     } catch (const InputError& e) {
         std::cerr << "error: " << e.what() << "\n";
         return kExitBadInput;
-    } catch (const SimulationDiverged& e) {
+    } catch (const ResultError& e) {
         std::cerr << "error: " << e.what() << "; nothing written\n";
         return kExitDiverged;
     } catch (const OutputError& e) {
@@ -41,6 +41,10 @@ int runGuarded(const std::function<void()>& work) {
 int runCommandLine(int argc, const char* const* argv) {
     CLI::App app{"trainbridge: railway train-bridge dynamic interaction (Simbody)"};
     app.require_subcommand(1);
+    // An option's error in the form of every other: "error: " and what was expected.
+    app.failure_message([](const CLI::App* failed, const CLI::Error& e) {
+        return "error: " + CLI::FailureMessage::simple(failed, e);
+    });
     addRunCommand(app);
     addCompareCommand(app);
     addSweepCommand(app);

@@ -1,5 +1,6 @@
 #include "cli/commands.h"
 
+#include "cli/option_checks.h"
 #include "common/units.h"
 #include "io/output_set.h"
 #include "output/compare_outputs.h"
@@ -50,7 +51,7 @@ void addCompareCommand(CLI::App& app) {
         "compare", "Run the " + listNames(kSolverNames, "", " and ") + " solvers on one scenario and compare them");
     auto o = std::make_shared<Options>();
     cmd->add_option("scenario", o->scenario, "Scenario file (TOML); without one, the embedded default");
-    cmd->add_option("-o,--output", o->output_dir, "Output directory (default out/compare)");
+    cmd->add_option("-o,--output", o->output_dir, "Output directory (default out/compare)")->check(kNonEmptyPath);
     cmd->callback([o] { compare(*o); });
 }
 

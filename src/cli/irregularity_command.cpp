@@ -3,6 +3,7 @@
 // check against its spectrum (tools/plot/irregularity).
 #include "cli/commands.h"
 
+#include "cli/option_checks.h"
 #include "common/units.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
@@ -35,20 +36,12 @@ struct Options {
 
 // "1:80" -> {1, 80}; exit code 2 with the option named otherwise.
 std::pair<double, double> parseBand(const std::string& text) {
-    const size_t colon = text.find(':');
     double lo = 0, hi = 0;
-    try {
-        if (colon == std::string::npos) throw std::invalid_argument(text);
-        size_t used = 0;
-        lo = std::stod(text.substr(0, colon), &used);
-        if (used != colon) throw std::invalid_argument(text);
-        hi = std::stod(text.substr(colon + 1), &used);
-        if (used != text.size() - colon - 1) throw std::invalid_argument(text);
-    } catch (const std::exception&) {
+    if (!parseRange(text, lo, hi)) {
         std::cerr << "error: --band-m '" << text << "': expected SHORTEST:LONGEST wavelengths in m, e.g. 1:80\n";
         throw CommandFailed{kExitBadInput};
     }
-    if (!(lo > 0 && hi > lo && std::isfinite(hi))) {
+    if (!(lo > 0 && hi > lo)) {
         std::cerr << "error: --band-m " << text << ": expected 0 < shortest < longest wavelength\n";
         throw CommandFailed{kExitBadInput};
     }
@@ -123,12 +116,13 @@ void addIrregularityCommand(CLI::App& app) {
     auto o = std::make_shared<Options>();
     cmd->add_option("--spectrum", o->spectrum, listNames(kTrackSpectrumNames, ""))->required();
     cmd->add_option("--band-m", o->band, "Wavelength band SHORTEST:LONGEST in m (default " + o->band + ", as a scenario's)");
-    cmd->add_option("--length-m", o->length_m, "Length of track (default 2000)")->check(CLI::PositiveNumber);
-    cmd->add_option("--start-m", o->start_m, "Distance of the first sample (default 0)");
+    cmd->add_option("--length-m", o->length_m, "Length of track (default 2000)")->check(numberIn(0, 1e6, true));
+    cmd->add_option("--start-m", o->start_m, "Distance of the first sample (default 0)")->check(numberIn(-1e6, 1e6));
     cmd->add_option("--spacing-m", o->spacing_m, "Sample spacing (default: the shortest wavelength / 20)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--seed", o->seed, "Random seed (default 1): the same seed, the same profile on every machine");
-    cmd->add_option("-o,--output", o->output, "Profile CSV (default out/irregularity.csv)");
+        ->check(numberIn(0, 1e3, true));
+    cmd->add_option("--seed", o->seed, "Random seed (default 1): the same seed, the same profile on every machine")
+        ->check(integerIn(0, 9223372036854775807LL));
+    cmd->add_option("-o,--output", o->output, "Profile CSV (default out/irregularity.csv)")->check(kNonEmptyPath);
     cmd->add_option("--target-psd", o->target_psd, "Also write the spectrum's target PSDs over the band to this CSV");
     cmd->callback([o] { run(*o); });
 }

@@ -1,5 +1,6 @@
 #include "cli/commands.h"
 
+#include "cli/option_checks.h"
 #include "bridge/bridge_loader.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
@@ -45,10 +46,14 @@ std::vector<int> findReferenceChannels(const Records& rec, const Options& o) {
 
 SsiOptions readSsiOptions(const Options& o) {
     SsiOptions s;
-    if (std::sscanf(o.orders.c_str(), "%d:%d", &s.min_order, &s.max_order) != 2 ||
-        s.min_order < 2 || s.max_order <= s.min_order)
-        throw InputError(o.records, 0, "--orders: expected MIN:MAX with 2 <= MIN < MAX, got '" +
-                                           o.orders + "'");
+    double lo = 0, hi = 0;
+    if (!parseRange(o.orders, lo, hi) || lo != std::floor(lo) || hi != std::floor(hi) || lo < 2 || hi <= lo ||
+        hi > 1000) {
+        std::cerr << "error: --orders '" << o.orders << "': expected MIN:MAX, integers with 2 <= MIN < MAX <= 1000\n";
+        throw CommandFailed{kExitBadInput};
+    }
+    s.min_order = static_cast<int>(lo);
+    s.max_order = static_cast<int>(hi);
     s.block_rows = o.block_rows;
     return s;
 }
@@ -75,7 +80,7 @@ std::vector<ModelMatch> matchModel(const Options& o, const Records& rec,
 }
 
 void writeJson(const nlohmann::json& j, const std::string& path) {
-    writeFileAtomically(path, "the results", [&](std::ostream& out) { out << j.dump(1) << "\n"; });
+    writeJsonAtomically(path, "the results", j, 1);
 }
 
 void writeModes(const Options& o, const Records& rec, double fs,
@@ -174,16 +179,17 @@ void addOmaCommand(CLI::App& app) {
         "oma", "Operational modal analysis: reference-based covariance SSI of measured records");
     cmd->add_option("records", o->records, "Records: CSV (header of channel names, optional time_s) or UFF 58 (.uff, .unv)")
         ->required();
-    cmd->add_option("--fs", o->fs_hz, "Sampling frequency (Hz); from time_s when absent");
+    cmd->add_option("--fs", o->fs_hz, "Sampling frequency (Hz); from time_s when absent")->check(numberIn(0, 1e6, true));
     cmd->add_option("--refs", o->refs, "Reference channels, comma-separated")->required();
     cmd->add_option("--orders", o->orders, "Model orders MIN:MAX (default 2:80)");
-    cmd->add_option("--block-rows", o->block_rows, "Block rows of the Toeplitz matrix");
-    cmd->add_option("--from", o->from_s, "Use the records from this time (s) on");
-    cmd->add_option("--to", o->to_s, "Use the records up to this time (s)");
-    cmd->add_option("--decimate", o->decimate, "Keep every N-th sample, low-passed first (default 1)");
-    cmd->add_option("-o,--output", o->out_dir, "Output directory (default out/oma)");
+    cmd->add_option("--block-rows", o->block_rows, "Block rows of the Toeplitz matrix")->check(integerIn(1, 10000));
+    cmd->add_option("--from", o->from_s, "Use the records from this time (s) on")->check(numberIn(0, 1e9));
+    cmd->add_option("--to", o->to_s, "Use the records up to this time (s)")->check(numberIn(0, 1e9));
+    cmd->add_option("--decimate", o->decimate, "Keep every N-th sample, low-passed first (default 1)")
+        ->check(integerIn(1, 1000));
+    cmd->add_option("-o,--output", o->out_dir, "Output directory (default out/oma)")->check(kNonEmptyPath);
     cmd->add_option("--model", o->model, "Bridge whose modes the identified ones are compared with (MAC)");
-    cmd->add_option("--cache", o->cache_dir, "Modal cache directory (default out/cache)");
+    cmd->add_option("--cache", o->cache_dir, "Modal cache directory (default out/cache)")->check(kNonEmptyPath);
     cmd->callback([o] { runOma(*o); });
 }
 

@@ -1,5 +1,6 @@
 #include "cli/commands.h"
 
+#include "cli/option_checks.h"
 #include "common/units.h"
 #include "io/input_error.h"
 #include "io/output_set.h"
@@ -65,7 +66,7 @@ void addRunCommand(CLI::App& app) {
     cmd->add_option("scenario", o->scenario,
                     "Scenario file (TOML); without one, the embedded default "
                     "(ETR500Y at 288 km/h over the Sesia viaduct)");
-    cmd->add_option("-o,--output", o->output_dir, "Output directory (default out)");
+    cmd->add_option("-o,--output", o->output_dir, "Output directory (default out)")->check(kNonEmptyPath);
     addSolverOption(*cmd, o->solver);
     cmd->callback([o] { run(*o); });
 }

@@ -1,10 +1,12 @@
 #include "cli/commands.h"
 
+#include "cli/option_checks.h"
 #include "common/units.h"
 #include "io/output_set.h"
 #include "output/sweep_outputs.h"
 #include "scenario/scenario_track.h"
 #include "solvers/critical_speed.h"
+#include "solvers/run_settings.h"
 #include "vehicle/consist.h"
 
 #include <cmath>
@@ -83,15 +85,15 @@ void addSweepCommand(CLI::App& app) {
                                        "resonance speed (Fig. 21)");
     auto o = std::make_shared<Options>();
     cmd->add_option("scenario", o->scenario, "Scenario file (TOML); without one, the embedded default");
-    cmd->add_option("--from-kmh", o->from_kmh, "First speed (default 250)")->check(CLI::PositiveNumber);
-    cmd->add_option("--to-kmh", o->to_kmh, "Last speed (default 400)")->check(CLI::PositiveNumber);
-    cmd->add_option("--step-kmh", o->step_kmh, "Speed step (default 5)")->check(CLI::PositiveNumber);
+    cmd->add_option("--from-kmh", o->from_kmh, "First speed (default 250)")->check(numberIn(0, kMaxSpeed_kmh, true));
+    cmd->add_option("--to-kmh", o->to_kmh, "Last speed (default 400)")->check(numberIn(0, kMaxSpeed_kmh, true));
+    cmd->add_option("--step-kmh", o->step_kmh, "Speed step (default 5)")->check(numberIn(0, kMaxSpeed_kmh, true));
     addSolverOption(*cmd, o->solver);
     cmd->add_option("-j,--jobs", o->threads,
                     "Speeds run at once (default: every core); finished speeds are kept "
                     "in DIR/cases and reused by the same sweep")
         ->check(CLI::Range(1, 1024));
-    cmd->add_option("-o,--output", o->output_dir, "Output directory (default out/sweep)");
+    cmd->add_option("-o,--output", o->output_dir, "Output directory (default out/sweep)")->check(kNonEmptyPath);
     cmd->callback([o] { sweep(*o); });
 }
 

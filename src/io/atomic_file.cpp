@@ -1,17 +1,61 @@
 #include "io/atomic_file.h"
 
+#include "common/result_error.h"
 #include "io/output_error.h"
 
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <locale>
+#include <sstream>
 
 namespace tb {
+namespace {
+
+// Formats numbers as the classic locale does, and refuses the non-finite:
+// the stream then fails, and the writer learns why from `refused`.
+class FiniteNumbers : public std::num_put<char> {
+public:
+    explicit FiniteNumbers(double* refused) : std::num_put<char>(1), refused_(refused) {}
+
+protected:
+    iter_type do_put(iter_type out, std::ios_base& str, char_type fill, double v) const override {
+        check(v);
+        return std::num_put<char>::do_put(out, str, fill, v);
+    }
+    iter_type do_put(iter_type out, std::ios_base& str, char_type fill, long double v) const override {
+        check(static_cast<double>(v));
+        return std::num_put<char>::do_put(out, str, fill, v);
+    }
+
+private:
+    void check(double v) const {
+        if (std::isfinite(v)) return;
+        *refused_ = v;
+        throw std::domain_error("not a finite number");
+    }
+    double* refused_;
+};
+
+// The JSON pointer of the first number in j that is not finite, or empty.
+std::string findNonFinite(const nlohmann::json& j, const std::string& at) {
+    if (j.is_number_float() && !std::isfinite(j.get<double>())) return at.empty() ? "/" : at;
+    if (j.is_object())
+        for (const auto& [key, value] : j.items())
+            if (std::string p = findNonFinite(value, at + "/" + key); !p.empty()) return p;
+    if (j.is_array())
+        for (size_t i = 0; i < j.size(); ++i)
+            if (std::string p = findNonFinite(j[i], at + "/" + std::to_string(i)); !p.empty()) return p;
+    return "";
+}
+
+}  // namespace
 
 void writeFileAtomically(const std::string& path, const std::string& what,
                          const std::function<void(std::ostream&)>& write) {
@@ -20,18 +64,33 @@ void writeFileAtomically(const std::string& path, const std::string& what,
     static std::atomic<unsigned> calls{0};
     const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(calls++);
     int error = 0;
+    double refused = 0;  // NaN-free unless a non-finite number was refused
     {
         errno = 0;
         std::ofstream out(tmp);
+        out.imbue(std::locale(std::locale::classic(), new FiniteNumbers(&refused)));
         if (out) write(out);
         out.flush();
         if (!out) error = errno ? errno : EIO;
+    }
+    if (!std::isfinite(refused)) {
+        std::remove(tmp.c_str());
+        std::ostringstream m;
+        m << path << ": " << what << " would hold " << refused << ", not a finite number";
+        throw ResultError(m.str());
     }
     if (!error && std::rename(tmp.c_str(), path.c_str()) != 0) error = errno;
     if (error) {
         std::remove(tmp.c_str());
         throw OutputError(path, what + ": " + std::strerror(error));
     }
+}
+
+void writeJsonAtomically(const std::string& path, const std::string& what, const nlohmann::json& j,
+                         int indent) {
+    if (const std::string at = findNonFinite(j, ""); !at.empty())
+        throw ResultError(path + ": " + what + " would hold a number that is not finite at " + at);
+    writeFileAtomically(path, what, [&](std::ostream& out) { out << j.dump(indent) << "\n"; });
 }
 
 void makeOutputDirectory(const std::string& dir) {

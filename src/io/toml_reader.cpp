@@ -1,12 +1,14 @@
 #include "io/toml_reader.h"
 
+#include "io/input_file.h"
+
 #include <algorithm>
 
 namespace tb {
 
 toml::table TomlReader::parse() const {
     try {
-        return toml::parse_file(path_);
+        return toml::parse(readInputText(path_, "the file"), path_);
     } catch (const toml::parse_error& e) {
         throw InputError(path_, static_cast<int>(e.source().begin.line),
                          std::string(e.description()));

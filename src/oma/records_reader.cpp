@@ -2,6 +2,7 @@
 
 #include "io/csv_line.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -10,8 +11,7 @@
 
 namespace tb {
 Records readRecordsCsv(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, 0, "cannot open the records file");
+    std::istringstream in(readInputText(path, "the records file"));
     Records r;
     std::string line;
     int line_no = 0;
@@ -62,8 +62,7 @@ Records readRecordsCsv(const std::string& path) {
 }
 
 Records readRecordsUff58(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, 0, "cannot open the records file");
+    std::istringstream in(readInputText(path, "the records file"));
     std::vector<std::string> lines;
     for (std::string l; std::getline(in, l);) {
         if (!l.empty() && l.back() == '\r') l.pop_back();

@@ -276,8 +276,7 @@ void writeCampaignOutputs(const CampaignPlan& plan, const std::vector<nlohmann::
                 << (ok ? "" : formatCell(r.value("reason", ""))) << "\n";
         }
     });
-    writeFileAtomically(dir + "/campaign.json", "the campaign's summary",
-                        [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
+    writeJsonAtomically(dir + "/campaign.json", "the campaign's summary", summary, 2);
 }
 
 }  // namespace tb

@@ -119,8 +119,7 @@ void writeCompareOutputs(const std::vector<Results>& runs, const ModalBridge& br
                                 f << "\n";
                             }
                         });
-    writeFileAtomically(dir + "/compare.json", "the comparison",
-                        [&](std::ostream& f) { f << c.json.dump(2) << "\n"; });
+    writeJsonAtomically(dir + "/compare.json", "the comparison", c.json, 2);
 }
 
 }  // namespace tb

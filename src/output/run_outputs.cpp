@@ -166,8 +166,7 @@ void writeRunOutputs(const Results& r, const BridgeHistories& h, const OutputSet
     }
     writeThirdOctave(dir + "/third_octave.csv", r.output_rate_hz, third_octave);
     const nlohmann::json summary = summariseRun(r, h, o);
-    writeFileAtomically(dir + "/summary.json", "the run summary",
-                        [&](std::ostream& f) { f << summary.dump(2) << "\n"; });
+    writeJsonAtomically(dir + "/summary.json", "the run summary", summary, 2);
 }
 
 }  // namespace tb

@@ -107,8 +107,7 @@ void writeSweepOutputs(const nlohmann::json& sweep, const std::string& dir) {
             f << "\n";
         }
     });
-    writeFileAtomically(dir + "/sweep.json", "the speed sweep",
-                        [&](std::ostream& f) { f << sweep.dump(2) << "\n"; });
+    writeJsonAtomically(dir + "/sweep.json", "the speed sweep", sweep, 2);
 }
 
 }  // namespace tb

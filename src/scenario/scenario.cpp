@@ -1,6 +1,7 @@
 #include "scenario/scenario.h"
 
 #include "common/units.h"
+#include "io/input_file.h"
 #include "io/toml_reader.h"
 #include "scenario/default_scenario.h"
 
@@ -95,7 +96,10 @@ struct ScenarioParser {
 
     void readPlacement() const {
         TrainPlacement& p = s.run.placement;
-        p.speed_m_s = kmhToMs(r.requirePositive(root, "speed_kmh", "the scenario"));
+        const double speed_kmh = r.requirePositive(root, "speed_kmh", "the scenario");
+        if (speed_kmh > kMaxSpeed_kmh)
+            r.fail(root.get("speed_kmh"), "speed_kmh: expected at most " + std::to_string(static_cast<int>(kMaxSpeed_kmh)));
+        p.speed_m_s = kmhToMs(speed_kmh);
         const int64_t track = r.get<int64_t>(root, "track", 1, "the scenario");
         if (track < 1) r.fail(root.get("track"), "track must be 1 or more");
         p.track = static_cast<int>(track);
@@ -147,7 +151,8 @@ struct ScenarioParser {
                             "[solver] integrator: expected " + listNames(kIntegratorNames, ""));
         if (t->get("accuracy")) {
             i.accuracy = r.requirePositive(*t, "accuracy", "[solver]");
-            if (i.accuracy >= 1) r.fail(t->get("accuracy"), "[solver] accuracy must be below 1 (a relative error)");
+            if (!(i.accuracy >= 1e-12 && i.accuracy < 1))
+                r.fail(t->get("accuracy"), "[solver] accuracy: expected a relative error from 1e-12 up to 1");
         }
         if (t->get("max_step_s")) i.max_step_s = r.requirePositive(*t, "max_step_s", "[solver]");
         if (t->get("fixed_step_s")) i.fixed_step_s = r.requirePositive(*t, "fixed_step_s", "[solver]", true);
@@ -287,8 +292,7 @@ Scenario readScenario(const std::string& path) {
     const TomlReader reader(path);
     const toml::table root = reader.parse();
     Scenario s = parseScenario(reader, root, std::filesystem::path(path).parent_path());
-    std::ifstream in(path, std::ios::binary);
-    s.text.assign(std::istreambuf_iterator<char>(in), {});
+    s.text = readInputText(path, "the scenario");
     return s;
 }
 

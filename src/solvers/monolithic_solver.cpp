@@ -63,6 +63,9 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
     const ModalBridgeForce& force = system.getBridgeForce();
     const double t_end = calcEndTime(settings, system.getLayout().last_axle_m, bridge.length_m);
     const int samples = calcSampleCount(settings, t_end);
+    const IntegratorSettings& integration = settings.integrator;
+    if (integration.fixed_step_s > 0) checkStepCount(t_end, integration.fixed_step_s, "[solver] fixed_step_s");
+    else checkStepCount(t_end, integration.max_step_s, "[solver] max_step_s");
     checkIrregularityCoverage(settings, system.getLayout().last_axle_m, t_end);
     const int n = bridge.getModeCount(), vehicles = system.getVehicleCount();
     const int wheels = force.getWheelCount();

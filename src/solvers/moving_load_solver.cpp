@@ -60,6 +60,7 @@ Results calcMovingLoadResponse(const ModalBridge& bridge, const std::vector<Movi
     const RailShapes rail(bridge);
     const double speed = settings.placement.speed_m_s, x0 = settings.placement.front_x0_m;
     const int n = bridge.getModeCount(), samples = calcSampleCount(settings, t_end);
+    checkStepCount(t_end, h, "[moving_load] step_s");
     const Eigen::ArrayXd omega2 = bridge.calcAngularFrequencies().array().square();
     const Eigen::ArrayXd two_zeta_omega = bridge.calcModalDamping().array();
 

@@ -1,12 +1,14 @@
 #include "solvers/results.h"
 
 #include "coupling/train_wheels.h"
+#include "solvers/run_settings.h"
 #include "vehicle/floor_points.h"
 
 #ifdef __linux__
 #include <sys/mman.h>
 
 #include <cstdint>
+#include <sstream>
 #endif
 
 namespace tb {
@@ -33,6 +35,13 @@ void adviseHugePages(Eigen::MatrixXd& m) {
 
 Results allocateResults(SolverKind solver, double speed_m_s, double output_rate_hz, int samples,
                         int modes, int vehicles, int wheels) {
+    const double values = static_cast<double>(samples) * (2.0 * modes + 2.0 * vehicles + 2.0 * wheels + 1);
+    if (values > kMaxHistoryValues) {
+        std::ostringstream m;
+        m << samples << " samples of " << modes << " modes, " << vehicles << " vehicles and " << wheels
+          << " wheels: " << values << " values, more than the " << kMaxHistoryValues << " a run may hold";
+        throw UnusableSettings(m.str());
+    }
     Results r;
     r.solver = solver;
     r.speed_m_s = speed_m_s;

@@ -25,13 +25,34 @@ void checkIrregularityCoverage(const RunSettings& s, double last_axle_offset_m, 
 }
 
 int calcSampleCount(const RunSettings& s, double t_end) {
-    return static_cast<int>(std::floor(t_end * s.output_rate_hz)) + 1;
+    const double n = std::floor(t_end * s.output_rate_hz) + 1;
+    if (!(n <= kMaxRunSamples)) {  // NaN too
+        std::ostringstream m;
+        m << "the run lasts " << t_end << " s (the train's crossing at " << s.placement.speed_m_s
+          << " m/s and the free vibration): " << n << " samples at " << s.output_rate_hz
+          << " Hz, more than the " << kMaxRunSamples << " a run may record";
+        throw UnusableSettings(m.str());
+    }
+    return static_cast<int>(n);
+}
+
+void checkStepCount(double t_end, double step_s, const std::string& key) {
+    if (t_end / step_s <= kMaxRunSteps) return;
+    std::ostringstream m;
+    m << key << " = " << step_s << " s over the run's " << t_end << " s: " << t_end / step_s
+      << " steps, more than the " << kMaxRunSteps << " a run may take";
+    throw UnusableSettings(m.str());
 }
 
 int calcStepsPerSample(double step_s, double output_rate_hz, double longest_default_s) {
     const double interval = 1 / output_rate_hz;
     if (step_s <= 0) return static_cast<int>(std::ceil(interval / longest_default_s * (1 - 1e-9)));
     const double ratio = interval / step_s;
+    if (!(ratio <= 1e6)) {
+        std::ostringstream m;
+        m << "a step of " << step_s << " s is over a million steps per output interval of " << interval << " s";
+        throw UnusableSettings(m.str());
+    }
     const long n = std::lround(ratio);
     if (n < 1 || std::abs(n * step_s - interval) > 1e-9 * interval) {
         std::ostringstream m;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "common/named_enum.h"
+#include "common/result_error.h"
 #include "coupling/coupling_settings.h"
 #include "track/irregularity_profile.h"
 
@@ -73,10 +74,18 @@ public:
 };
 
 // A run that blew up: when, and which state first went bad.
-class SimulationDiverged : public std::runtime_error {
+class SimulationDiverged : public ResultError {
 public:
-    using std::runtime_error::runtime_error;
+    using ResultError::ResultError;
 };
+
+// The largest run trainbridge takes. Beyond them a slip in an input (a speed
+// of 1e-300 km/h, a step of 1e-300 s, a bridge 1e308 m long) would size
+// arrays past any memory or run for years; UnusableSettings names the limit.
+inline constexpr double kMaxSpeed_kmh = 1000;      // above any railway's (the record is 575 km/h)
+inline constexpr double kMaxRunSamples = 1e7;      // 5.6 hours at 500 Hz
+inline constexpr double kMaxRunSteps = 1e8;        // steps of a fixed or a longest step over the run
+inline constexpr double kMaxHistoryValues = 5e8;   // 4 GB of sampled histories
 
 // The time the run ends: the last axle off the bridge plus the free vibration.
 double calcEndTime(const RunSettings& s, double last_axle_offset_m, double bridge_length_m);
@@ -91,11 +100,16 @@ WheelPath calcWheelPath(const RunSettings& s, double last_axle_offset_m, double 
 // UnusableSettings when the irregularity profile does not cover the wheels' path.
 void checkIrregularityCoverage(const RunSettings& s, double last_axle_offset_m, double t_end);
 
-// The number of output samples, from t = 0 to the end time.
+// The number of output samples, from t = 0 to the end time; UnusableSettings
+// above kMaxRunSamples.
 int calcSampleCount(const RunSettings& s, double t_end);
 
+// UnusableSettings when steps of step_s (a fixed step, or the longest an
+// error control may take) would number more than kMaxRunSteps up to t_end.
+void checkStepCount(double t_end, double step_s, const std::string& key);
+
 // Fixed steps per output interval; UnusableSettings unless the step
-// divides the interval (to 1e-9 of it). step_s = 0: as few as keep the step
+// divides the interval (to 1e-9 of it) at most a million times. step_s = 0: as few as keep the step
 // at or below longest_default_s.
 int calcStepsPerSample(double step_s, double output_rate_hz, double longest_default_s);
 

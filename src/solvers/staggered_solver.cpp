@@ -247,6 +247,7 @@ Results runStaggered(const Train& train, const ModalBridge& bridge, const RunSet
     const TrainLayout layout = calcTrainLayout(train, bridge, settings.placement.track);
     const double t_end = calcEndTime(settings, layout.last_axle_m, bridge.length_m);
     const int samples = calcSampleCount(settings, t_end);
+    checkStepCount(t_end, scheme.dt_s, "[staggered] step_s");
     checkIrregularityCoverage(settings, layout.last_axle_m, t_end);
     StaggeredRun run(train, bridge, layout, settings, scheme);
 

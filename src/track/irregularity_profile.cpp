@@ -3,6 +3,7 @@
 #include "common/units.h"
 #include "io/csv_line.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -99,8 +100,7 @@ void fadeInProfile(ProfileSamples& p, double from_m, double length_m) {
 }
 
 ProfileSamples readProfileCsv(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, 0, "cannot open the irregularity profile");
+    std::istringstream in(readInputText(path, "the irregularity profile"));
     std::string line;
     int line_no = 0;
     while (std::getline(in, line)) {

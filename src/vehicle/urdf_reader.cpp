@@ -1,6 +1,7 @@
 #include "vehicle/urdf_reader.h"
 
 #include "io/input_error.h"
+#include "io/input_file.h"
 
 #include <console_bridge/console.h>
 #include <tinyxml.h>
@@ -237,9 +238,7 @@ void Reader::readSpring(const TiXmlElement* e) {
 }
 
 VehicleSpec Reader::read() {
-    std::ifstream file(path_);
-    if (!file) throw InputError(path_, 0, "cannot open the vehicle file");
-    const std::string text((std::istreambuf_iterator<char>(file)), {});
+    const std::string text = readInputText(path_, "the vehicle file");
 
     TiXmlDocument doc;
     doc.Parse(text.c_str());

@@ -445,7 +445,7 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
         {"integrator_not_a_name", "\"rk-merson\"", "3", ":14: [solver] integrator: expected rk-merson, rk3, rk-feldberg or verlet"},
         {"law_not_a_name", "law = \"hertz\"", "law = 1", ":11: [contact] law: expected \"hertz\", \"linear\" or \"rigid\""},
         {"huge_step", "max_step_s = 1e-3", "max_step_s = 0.5", ":16: [solver] max_step_s: a step above 0.1 s"},
-        {"bad_accuracy", "accuracy = 1e-6", "accuracy = 2", ":15: [solver] accuracy must be below 1"},
+        {"bad_accuracy", "accuracy = 1e-6", "accuracy = 2", ":15: [solver] accuracy: expected a relative error from 1e-12 up to 1"},
         {"unknown_point", "[\"midspan\"]", "[\"quarter\"]", ":20: [output] points: the bridge"},
         {"lowpass_above_nyquist", "strains = []", "strains = []\nlowpass_hz = 600", "half of [output] rate_hz"},
         {"unknown_solver_key", "[solver]", "[solver]\nintegrater = 1", "unknown key 'integrater' in [solver]"},

@@ -112,7 +112,7 @@ TEST(UrdfReader, MissingFileIsNamed) {
         readVehicleSpec("/nonexistent/car.urdf");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_EQ(std::string(e.what()), "/nonexistent/car.urdf: cannot open the vehicle file");
+        EXPECT_EQ(std::string(e.what()), "/nonexistent/car.urdf: cannot open the vehicle file: No such file or directory");
     }
 }
 
