@@ -1,6 +1,7 @@
 #include "bridge/modal_solver.h"
 
 #include "bridge/sparse_ldlt.h"
+#include "common/result_error.h"
 #include "common/units.h"
 #include "io/input_error.h"
 
@@ -53,7 +54,7 @@ public:
     Eigen::Index cols() const { return K_.cols(); }
     void set_shift(const double& sigma) {
         if (!ldlt_.factorize(K_ - sigma * M_))
-            throw std::runtime_error("K - sigma M is singular at sigma = " + std::to_string(sigma));
+            throw ResultError("K - sigma M is singular at sigma = " + std::to_string(sigma));
     }
     void perform_op(const double* x, double* y) const {
         ldlt_.solve(x, y);
@@ -85,10 +86,14 @@ Window runLanczos(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatri
                                  Spectra::GEigsMode::ShiftInvert>
         eigs(op, bop, nev, ncv, sigma);
     eigs.init();
-    eigs.compute(Spectra::SortRule::LargestMagn, kLanczosMaxRestarts, kLanczosTolerance,
-                 Spectra::SortRule::SmallestAlge);
+    try {
+        eigs.compute(Spectra::SortRule::LargestMagn, kLanczosMaxRestarts, kLanczosTolerance,
+                     Spectra::SortRule::SmallestAlge);
+    } catch (const std::runtime_error& e) {  // Spectra's "eigen decomposition failed"
+        throw ResultError(std::string("the Lanczos iteration failed at sigma = ") + std::to_string(sigma) + ": " + e.what());
+    }
     if (eigs.info() != Spectra::CompInfo::Successful)
-        throw std::runtime_error("the Lanczos iteration did not converge at sigma = " +
+        throw ResultError("the Lanczos iteration did not converge at sigma = " +
                                  std::to_string(sigma));
     Window w;
     const Eigen::VectorXd values = eigs.eigenvalues();
@@ -105,7 +110,7 @@ int countEigenvaluesBelow(const Eigen::SparseMatrix<double>& K,
                           const Eigen::SparseMatrix<double>& M, double lambda) {
     SparseLdlt ldlt;
     if (!ldlt.factorize(K - lambda * M))
-        throw std::runtime_error("K - lambda M is singular at an eigenvalue");
+        throw ResultError("K - lambda M is singular at an eigenvalue");
     return ldlt.countNegativePivots();
 }
 
@@ -144,6 +149,11 @@ int checkRequest(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix
     if (request.count <= 0 && !(request.fmax_hz > 0))
         throw InputError(source, 0, "ask for a number of modes or a positive fmax_hz");
     if (n < 3) throw InputError(source, 0, "the model has fewer than 3 independent dofs");
+    for (const auto& [A, name] : {std::pair{&K, "stiffness"}, std::pair{&M, "mass"}})
+        if (!Eigen::Map<const Eigen::VectorXd>(A->valuePtr(), A->nonZeros()).allFinite())
+            throw InputError(source, 0, std::string("the model's ") + name +
+                                            " matrix holds a value that is not finite: a section, material or "
+                                            "spring far out of range");
 
     // A supported structure has K positive definite: no negative pivot at 0.
     SparseLdlt check;
@@ -204,7 +214,7 @@ std::optional<double> addWindow(const Eigen::SparseMatrix<double>& K, const Eige
     const int expected = countEigenvaluesBelow(K, M, close);
     for (int tries = 0; static_cast<int>(m.lambda.size()) < expected; ++tries) {
         if (tries == kMaxDeflationRuns)
-            throw std::runtime_error("modal solver: the Sturm count below " +
+            throw ResultError("modal solver: the Sturm count below " +
                                      std::to_string(std::sqrt(close) / kTwoPi) +
                                      " Hz stays above the modes found");
         Eigen::MatrixXd locked(n, m.shapes.size());
@@ -215,7 +225,7 @@ std::optional<double> addWindow(const Eigen::SparseMatrix<double>& K, const Eige
         ++m.windows;
     }
     if (static_cast<int>(m.lambda.size()) != expected)
-        throw std::runtime_error("modal solver: more modes found below " +
+        throw ResultError("modal solver: more modes found below " +
                                  std::to_string(std::sqrt(close) / kTwoPi) + " Hz than the Sturm count");
     m.sortAscending();
     m.covered = close;
@@ -243,7 +253,13 @@ ModalSolution solveModes(const Eigen::SparseMatrix<double>& K, const Eigen::Spar
     const int n = K.rows();
     const double lambda_max = std::pow(kTwoPi * request.fmax_hz, 2);
     const int wanted = checkRequest(K, M, request, lambda_max, source);
-    const ModeSet m = n <= kDenseLimit ? solveDense(K, M) : solveWindows(K, M, request, wanted, lambda_max);
+    ModeSet m;
+    try {
+        m = n <= kDenseLimit ? solveDense(K, M) : solveWindows(K, M, request, wanted, lambda_max);
+    } catch (const ResultError& e) {
+        throw ResultError(source + ": the modal solver failed (" + e.what() +
+                          "): are the model's stiffnesses and masses within a few orders of magnitude of each other?");
+    }
     const std::vector<double>& lambda = m.lambda;
 
     ModalSolution sol;
@@ -269,9 +285,10 @@ ModalSolution solveModes(const Eigen::SparseMatrix<double>& K, const Eigen::Spar
     }
     sol.sturm_count = countEigenvaluesBelow(K, M, top);
     if (sol.sturm_count != expected)
-        throw std::runtime_error("modal solver: found " + std::to_string(expected) +
-                                 " modes below " + std::to_string(std::sqrt(top) / kTwoPi) +
-                                 " Hz, the Sturm count says " + std::to_string(sol.sturm_count));
+        throw ResultError(source + ": the modal solver found " + std::to_string(expected) + " modes below " +
+                          std::to_string(std::sqrt(top) / kTwoPi) + " Hz, the Sturm count says " +
+                          std::to_string(sol.sturm_count) +
+                          ": are the model's stiffnesses and masses within a few orders of magnitude of each other?");
     sol.omega2.resize(keep);
     sol.shapes.resize(n, keep);
     for (int i = 0; i < keep; ++i) {

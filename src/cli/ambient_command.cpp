@@ -1,7 +1,8 @@
 #include "cli/commands.h"
 
-#include "cli/option_checks.h"
 #include "bridge/bridge_loader.h"
+#include "cli/option_checks.h"
+#include "common/unusable_settings.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "oma/ambient.h"
@@ -36,9 +37,12 @@ void runAmbient(const Options& o) {
         a.channels.push_back(name);
     }
     if (a.channels.empty()) throw InputError(o.bridge, 0, "--channels needs at least one output");
-    if (!(a.duration_s > 0) || !(a.fs_hz > 0))
-        throw InputError(o.bridge, 0, "--duration and --fs must be positive");
-    const Eigen::MatrixXd y = simulateAmbient(b, a);
+    Eigen::MatrixXd y;
+    try {
+        y = simulateAmbient(b, a);
+    } catch (const UnusableSettings& e) {
+        throw InputError(o.bridge, 0, std::string("ambient: ") + e.what());
+    }
 
     if (std::filesystem::path(o.output).has_parent_path())
         makeOutputDirectory(std::filesystem::path(o.output).parent_path().string());

@@ -1,6 +1,5 @@
 #include "cli/commands.h"
 
-#include "cli/option_checks.h"
 #include "bridge/analytic_bridge.h"
 #include "bridge/bridge_file.h"
 #include "bridge/bridge_loader.h"
@@ -14,6 +13,7 @@
 #include "bridge/viaduct_model.h"
 #include "bridge/viaduct_modes.h"
 #include "bridge/viaduct_table1.h"
+#include "cli/option_checks.h"
 #include "common/units.h"
 #include "io/input_error.h"
 #include "io/output_error.h"

@@ -1,10 +1,10 @@
 #include "cli/commands.h"
 
-#include "cli/option_checks.h"
 #include "campaign/campaign_runner.h"
 #ifdef TRAINBRIDGE_MPI
 #include "campaign/campaign_mpi.h"
 #endif
+#include "cli/option_checks.h"
 #include "io/input_error.h"
 #include "io/output_error.h"
 #include "io/output_set.h"

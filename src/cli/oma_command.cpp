@@ -1,7 +1,7 @@
 #include "cli/commands.h"
 
-#include "cli/option_checks.h"
 #include "bridge/bridge_loader.h"
+#include "cli/option_checks.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/output_set.h"

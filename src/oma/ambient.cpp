@@ -1,6 +1,7 @@
 #include "oma/ambient.h"
 
 #include "common/units.h"
+#include "common/unusable_settings.h"
 
 #include <Eigen/Cholesky>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -14,7 +15,14 @@ Eigen::MatrixXd simulateAmbient(const ModalBridge& b, const AmbientOptions& o) {
     std::vector<int> modes;
     for (int m = 0; m < b.getModeCount(); ++m)
         if (b.frequency_hz[m] < 0.45 * o.fs_hz) modes.push_back(m);
-    const int n = modes.size(), samples = static_cast<int>(std::lround(o.duration_s * o.fs_hz));
+    if (modes.empty())
+        throw UnusableSettings("no mode of " + b.name + " lies below 0.45 of the sampling frequency");
+    const double wanted = std::round(o.duration_s * o.fs_hz);
+    if (!(wanted >= 2 && wanted * o.channels.size() <= kMaxAmbientValues))
+        throw UnusableSettings("records of " + std::to_string(wanted) + " samples of " + std::to_string(o.channels.size()) +
+                               " channels: expected at least 2 samples and at most " +
+                               std::to_string(static_cast<long>(kMaxAmbientValues)) + " values");
+    const int n = modes.size(), samples = static_cast<int>(wanted);
     const double h = 1 / o.fs_hz;
 
     // Modal forces of independent unit white noise at every rail node: their
@@ -52,7 +60,13 @@ Eigen::MatrixXd simulateAmbient(const ModalBridge& b, const AmbientOptions& o) {
     std::normal_distribution<double> white(0, 1);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n), e(n), acc(n);
     Eigen::MatrixXd y(o.channels.size(), samples);
-    const int settle = static_cast<int>(5 / (z.minCoeff() * w.minCoeff()) * o.fs_hz);  // 5 time constants
+    // Five time constants of the slowest-decaying mode, so that the records start stationary.
+    const double settle_samples = (5 / (z.array() * w.array()).minCoeff()) * o.fs_hz;
+    if (!(settle_samples <= kMaxAmbientValues))
+        throw UnusableSettings("the modes of " + b.name + " are too lightly damped to settle under the noise (" +
+                               "the least damped takes five time constants of " +
+                               std::to_string(settle_samples / o.fs_hz) + " s; damping 0 never settles)");
+    const int settle = static_cast<int>(settle_samples);
     for (int t = -settle; t < samples; ++t) {
         for (int k = 0; k < n; ++k) e[k] = white(rng);
         const Eigen::VectorXd f = L * e;

@@ -21,8 +21,13 @@ struct AmbientOptions {
     unsigned seed = 1;
 };
 
+// The most values a record set (and its settling time) may hold: 800 MB.
+inline constexpr double kMaxAmbientValues = 1e8;
+
 // channels x samples of acceleration (m/s^2, up to the arbitrary force scale).
-// Modes above 0.45 fs are left out: sampled, they would alias.
+// Modes above 0.45 fs are left out: sampled, they would alias. UnusableSettings
+// when no mode is left, for records beyond kMaxAmbientValues and for modes
+// too lightly damped to settle (an undamped bridge).
 Eigen::MatrixXd simulateAmbient(const ModalBridge& bridge, const AmbientOptions& options);
 
 }  // namespace tb

@@ -5,6 +5,7 @@
 
 #include "common/named_enum.h"
 #include "common/result_error.h"
+#include "common/unusable_settings.h"
 #include "coupling/coupling_settings.h"
 #include "track/irregularity_profile.h"
 
@@ -62,15 +63,6 @@ struct RunSettings {
     MovingLoadSettings moving_load;
     double free_vibration_s = 2.0;     // after the last axle leaves the bridge
     double output_rate_hz = 500;
-};
-
-// Settings a solver cannot use (a step that does not divide the output
-// interval, a start the solver cannot take): the scenario's fault, which
-// its reader reports at the key's line. Other std::invalid_argument from the
-// library are broken preconditions, a programming error.
-class UnusableSettings : public std::invalid_argument {
-public:
-    using std::invalid_argument::invalid_argument;
 };
 
 // A run that blew up: when, and which state first went bad.

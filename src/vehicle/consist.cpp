@@ -74,6 +74,8 @@ Train ConsistReader::readConsist(const toml::table& root) {
         type.file = (dir / require<std::string>(*t, "file", where)).string();
         type.spec = readVehicleSpec(type.file);
         if (t->get("floor_height_m")) type.floor_height_m = requirePositive(*t, "floor_height_m", where);
+        if (type.spec.findWheelsets().empty())
+            fail(t->get("file"), where + ": " + type.file + " has no <wheelset>: nothing of the vehicle rests on the rails");
         for (int w : type.spec.findWheelsets()) {
             const double x = type.spec.bodies[w].com_m.x();
             if (std::abs(x) > type.length_m / 2)

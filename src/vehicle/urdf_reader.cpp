@@ -3,6 +3,7 @@
 #include "io/input_error.h"
 #include "io/input_file.h"
 
+#include <algorithm>
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
@@ -301,6 +302,8 @@ VehicleSpec Reader::read() {
         if (b == VehicleSpec::kTrack) fail(w, "<wheelset> cannot be the track");
         spec_.bodies[b].is_wheelset = true;
     }
+    if (std::all_of(spec_.bodies.begin(), spec_.bodies.end(), [](const RigidBodySpec& b) { return b.is_wheelset; }))
+        fail(root, "every body is a <wheelset>: a vehicle needs a body they carry (a car body, a bogie frame)");
     for (const TiXmlElement* s = root->FirstChildElement("spring_damper"); s;
          s = s->NextSiblingElement("spring_damper"))
         readSpring(s);
