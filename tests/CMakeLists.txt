@@ -104,4 +104,5 @@ trainbridge_test(campaign_tests
   campaign/en1991_dynamics_test.cpp
   campaign/campaign_test.cpp
   SLOW Campaign.AVehicleTrainRunsWithItsSolverAndReportsItsCarBodies)
+trainbridge_test(io_tests io/output_set_test.cpp io/atomic_file_test.cpp io/input_file_test.cpp)
 add_subdirectory(fuzz)

@@ -7,11 +7,14 @@
 #include "bridge/viaduct_model.h"
 #include "bridge/viaduct_modes.h"
 #include "common/hash.h"
+#include "common/version.h"
+#include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/input_file.h"
+#include "io/output_error.h"
 
 #include <filesystem>
-#include <fstream>
+#include <iostream>
 #include <iterator>
 
 namespace tb {
@@ -33,21 +36,33 @@ ModalBridge loadModalBridge(const std::string& path, const ModeRequest& request,
     }
 
     const std::string text = readInputText(path, "the bridge model");
+    // The key: the model, the request, the file format and the program that solved it.
     const std::string key = hashText(text + "|" + std::to_string(request.count) + "|" +
-                                     std::to_string(request.fmax_hz) + "|modal-file-1");
+                                     std::to_string(request.fmax_hz) + "|modal-file-1|" + kProgramVersion);
     const std::string cached = cache_dir + "/" + std::filesystem::path(path).stem().string() +
                                "-" + key + ".json";
-    if (std::filesystem::exists(cached)) return readModalFile(cached);
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(cached, ec)) {
+        try {
+            return readModalFile(cached);
+        } catch (const InputError& e) {
+            // Truncated or damaged (a full disk, a hand edit): solved again and replaced.
+            std::cerr << "  modal cache: " << e.what() << "; solving the model again\n";
+        }
+    }
 
     ViaductModes m = solveViaductModes(readViaductModel(path), request);
     std::vector<std::string> descriptions;
     for (const ViaductModeShape& s : m.shapes) descriptions.push_back(s.description);
     ModalBridge b = makeViaductModalBridge(m.model, m.system, m.solution, descriptions,
                                            kDefaultDampingRatio);
-    std::error_code ec;
-    std::filesystem::create_directories(cache_dir, ec);
-    if (ec) throw InputError(cache_dir, 0, "cannot create the modal cache directory");
-    writeModalFile(b, cached);
+    // The cache saves time and nothing else: a run whose cache cannot be written goes on.
+    try {
+        makeOutputDirectory(cache_dir);
+        writeModalFile(b, cached);
+    } catch (const OutputError& e) {
+        std::cerr << "  modal cache not written: " << e.what() << "\n";
+    }
     if (rebuilt) *rebuilt = true;
     return b;
 }

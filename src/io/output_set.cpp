@@ -55,9 +55,9 @@ void replaceByLink(const fs::path& link, const fs::path& target) {
 
 OutputSet::OutputSet(std::string dir) : dir_(std::move(dir)) {
     std::error_code ec;
+    if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec)) fail(dir_, std::make_error_code(std::errc::not_a_directory));
     fs::create_directories(dir_, ec);
     if (ec) fail(dir_, ec);
-    if (!fs::is_directory(dir_)) fail(dir_, std::make_error_code(std::errc::not_a_directory));
     const fs::path sets = fs::path(dir_) / kSetsFolder;
     fs::create_directories(sets, ec);
     if (ec) fail(sets, ec);

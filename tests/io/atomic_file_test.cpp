@@ -1,0 +1,81 @@
+// writeFileAtomically and writeJsonAtomically (io/atomic_file.h): a file is
+// written whole or not at all, and never holds a number that is not finite.
+#include "common/result_error.h"
+#include "io/atomic_file.h"
+#include "io/output_error.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+namespace tb {
+namespace {
+namespace fs = std::filesystem;
+
+class AtomicFileTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("tb-atomic-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    // Nothing but `expected` in the directory: no temporary file left.
+    void expectOnly(int expected) const {
+        EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), expected);
+    }
+    fs::path dir_;
+};
+
+TEST_F(AtomicFileTest, ANumberThatIsNotFiniteIsRefusedAndNothingIsWritten) {
+    for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
+        const std::string path = (dir_ / "bridge.csv").string();
+        EXPECT_THROW(writeFileAtomically(path, "histories", [&](std::ostream& f) { f << "t,a\n0," << bad << "\n"; }),
+                     ResultError);
+        expectOnly(0);
+    }
+    // A float is refused as a double is.
+    EXPECT_THROW(writeFileAtomically((dir_ / "f.csv").string(), "histories",
+                                     [&](std::ostream& f) { f << std::numeric_limits<float>::quiet_NaN(); }),
+                 ResultError);
+    expectOnly(0);
+}
+
+TEST_F(AtomicFileTest, FiniteNumbersAreWrittenAsTheClassicLocaleWritesThem) {
+    const std::string path = (dir_ / "ok.csv").string();
+    writeFileAtomically(path, "numbers", [](std::ostream& f) { f << 1.5 << "," << -2e-300 << "," << 7 << "\n"; });
+    std::ifstream in(path);
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), {}), "1.5,-2e-300,7\n");
+    expectOnly(1);
+}
+
+TEST_F(AtomicFileTest, AJsonDocumentWithANonFiniteNumberNamesWhereItIs) {
+    nlohmann::json j = {{"points", {{"2B08Z", {{"max_abs_displacement_m", std::nan("")}}}}}};
+    try {
+        writeJsonAtomically((dir_ / "summary.json").string(), "the run summary", j, 2);
+        FAIL();
+    } catch (const ResultError& e) {
+        EXPECT_NE(std::string(e.what()).find("/points/2B08Z/max_abs_displacement_m"), std::string::npos) << e.what();
+    }
+    expectOnly(0);
+}
+
+TEST_F(AtomicFileTest, AFileWhereADirectoryIsWantedIsAnOutputErrorWithTheSystemsReason) {
+    std::ofstream(dir_ / "file") << "x";
+    try {
+        writeFileAtomically((dir_ / "file" / "summary.json").string(), "the run summary", [](std::ostream& f) { f << 1; });
+        FAIL();
+    } catch (const OutputError& e) {
+        EXPECT_NE(std::string(e.what()).find("Not a directory"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(makeOutputDirectory((dir_ / "file").string()), OutputError);
+}
+
+}  // namespace
+}  // namespace tb
