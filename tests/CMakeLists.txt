@@ -43,13 +43,18 @@ trainbridge_test(vehicle_tests
   vehicle/multibody_vehicle_test.cpp
   vehicle/hslm_trains_test.cpp
 )
-trainbridge_test(cli_tests cli/cli_test.cpp cli/campaign_cli_test.cpp
-  SLOW Cli.FreeVibrationOfARunFeedsOma Cli.RunWritesSummaryAndHistories Cli.BridgeModesJsonOfTheStudysSpanModelHasTable4 Cli.RoughRunsWriteTheirProfileAndTheCarsComfort
+trainbridge_test(cli_tests cli/cli_test.cpp cli/campaign_cli_test.cpp cli/output_interruption_test.cpp
+  SLOW OutputInterruption.AtEveryWriteTheDirectoryHoldsTheEarlierSetOrTheNewOne Cli.FreeVibrationOfARunFeedsOma Cli.RunWritesSummaryAndHistories Cli.BridgeModesJsonOfTheStudysSpanModelHasTable4 Cli.RoughRunsWriteTheirProfileAndTheCarsComfort
     Cli.CompareWritesTheThreeSolversAndTheirDifferences
     CampaignCli.KilledAtARandomMomentAndResumedEndsAsAnUninterruptedRun
     CampaignCli.TwoThreadsAndTwoMpiRanksWriteWhatOneThreadWrites
     CampaignCli.AnEditedCampaignRecomputesOnlyTheCasesItChanged)
 add_dependencies(cli_tests trainbridge)
+# The fault injector the interruption test preloads (io/write_faults.cpp).
+add_library(write_faults MODULE io/write_faults.cpp)
+target_link_libraries(write_faults PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(cli_tests PRIVATE TRAINBRIDGE_WRITE_FAULTS="$<TARGET_FILE:write_faults>")
+add_dependencies(cli_tests write_faults)
 trainbridge_test(bridge_tests
   bridge/beam_element_test.cpp
   bridge/shell_element_test.cpp

@@ -31,10 +31,19 @@ std::string makeSetName() {
     return "set-" + std::to_string(::getpid()) + "-" + std::to_string(ns) + "-" + std::to_string(calls++);
 }
 
+bool isAlive(pid_t pid) { return pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH; }
+
 bool isWriterAlive(const std::string& set_name) {
     pid_t pid = 0;
-    if (std::sscanf(set_name.c_str(), "set-%d-", &pid) != 1) return false;
-    return pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH;
+    return std::sscanf(set_name.c_str(), "set-%d-", &pid) == 1 && isAlive(pid);
+}
+
+// A link being made (replaceByLink) by a process that was killed before its rename.
+bool isLeftoverLink(const std::string& name) {
+    const size_t at = name.rfind(".link-");
+    pid_t pid = 0;
+    return name[0] == '.' && at != std::string::npos && std::sscanf(name.c_str() + at, ".link-%d", &pid) == 1 &&
+           !isAlive(pid);
 }
 
 // Replaces `link` by a symbolic link to `target` in one rename.
@@ -121,6 +130,7 @@ void OutputSet::commit() {
     // the earlier set that this one lacks, the earlier set, and sets left by
     // killed processes.
     for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+        if (isLeftoverLink(e.path().filename().string())) fs::remove(e.path(), ec);
         if (!e.is_symlink(ec) || names.count(e.path().filename().string())) continue;
         const fs::path target = fs::read_symlink(e.path(), ec);
         if (!ec && *target.begin() == kSetsFolder && !fs::exists(e.path(), ec)) fs::remove(e.path(), ec);
@@ -128,6 +138,7 @@ void OutputSet::commit() {
     const fs::path in_force = fs::read_symlink(current, ec);  // ours, or a later writer's
     for (const fs::directory_entry& e : fs::directory_iterator(sets, ec)) {
         const std::string n = e.path().filename().string();
+        if (isLeftoverLink(n)) fs::remove(e.path(), ec);
         if (n.rfind("set-", 0) != 0 || n == set_name || n == in_force.string()) continue;
         if (e.path() == previous || !isWriterAlive(n)) fs::remove_all(e.path(), ec);
     }
