@@ -69,11 +69,9 @@ ModalBridge readAnalyticBridge(const std::string& path) {
     s.mass_per_length_kg_m = reader.requirePositive(root, "mass_per_length_kg_m", "the bridge");
     s.damping_ratio = reader.requirePositive(root, "damping_ratio", "the bridge", true);
     if (s.damping_ratio >= 1) reader.fail(root.get("damping_ratio"), "damping_ratio must be below 1");
-    s.modes_per_span = reader.require<int64_t>(root, "modes", "the bridge");
-    if (s.modes_per_span < 1) reader.fail(root.get("modes"), "modes must be at least 1");
+    s.modes_per_span = reader.requireInteger(root, "modes", "the bridge", 1, 10000);
     if (chain) {
-        s.spans = reader.require<int64_t>(root, "spans", "the bridge");
-        if (s.spans < 1) reader.fail(root.get("spans"), "spans must be at least 1");
+        s.spans = reader.requireInteger(root, "spans", "the bridge", 1, 1000);
     }
     ModalBridge b = makeSimplySupportedBridge(s);
     b.name = path;

@@ -29,20 +29,15 @@ ViaductInput ViaductReader::read() const {
         fail(root.get("type"), "this reader takes type = \"composite-viaduct\"");
     ViaductInput in;
     in.name = require<std::string>(root, "name", top);
-    in.spans = require<int64_t>(root, "spans", top);
-    if (in.spans < 1) fail(root.get("spans"), "spans must be at least 1");
+    in.spans = requireInteger(root, "spans", top, 1, 100);
     // A part of a longer viaduct keeps the viaduct's span numbers (span 2 alone: 2B08Z).
-    in.first_span_number = get<int64_t>(root, "first_span_number", 1, top);
-    if (in.first_span_number < 1 || in.first_span_number > 99)
-        fail(root.get("first_span_number"), "first_span_number must lie in 1-99");
+    in.first_span_number = getInteger(root, "first_span_number", 1, top, 1, 99);
     in.span_length_m = requirePositive(root, "span_length_m", top);
     if (in.spans > 1)
         in.pier_gap_m = requirePositive(root, "pier_gap_m", top);
     else if (root.get("pier_gap_m"))
         fail(root.get("pier_gap_m"), "pier_gap_m applies to more than one span");
-    in.elements_per_span = require<int64_t>(root, "elements_per_span", top);
-    if (in.elements_per_span < 4)
-        fail(root.get("elements_per_span"), "elements_per_span must be at least 4");
+    in.elements_per_span = requireInteger(root, "elements_per_span", top, 4, 2000);
     const std::string girder = get<std::string>(root, "girder_model", "beam", top);
     if (girder != "beam" && girder != "shell")
         fail(root.get("girder_model"), "girder_model must be \"beam\" or \"shell\"");
@@ -60,7 +55,8 @@ ViaductInput ViaductReader::read() const {
     in.solid_deck = deck == "solid";
     onlyFor(root, "cross_frames", true, "");
     in.max_shell_width_m = get<double>(root, "max_shell_width_m", 2.0, top);
-    if (!(in.max_shell_width_m > 0)) fail(root.get("max_shell_width_m"), "max_shell_width_m must be positive");
+    if (!(in.max_shell_width_m >= 0.05 && in.max_shell_width_m <= 100))
+        fail(root.get("max_shell_width_m"), "max_shell_width_m: expected 0.05 to 100 m");
     // Where each span's longitudinally fixed bearings are: at its start, or
     // "paired", the two spans meeting at every other pier fixed on it.
     const std::string fixed = get<std::string>(root, "fixed_bearings", "span-start", top);
@@ -102,9 +98,7 @@ ViaductInput ViaductReader::read() const {
         // Counts of their own, so that refining the mesh does not add stiffeners.
         for (auto [key, count] : {std::pair{"web_stiffeners", &in.web_stiffeners},
                                   std::pair{"flange_stiffeners_per_cell", &in.flange_stiffeners_per_cell}}) {
-            const int64_t n = require<int64_t>(st, key, "[steel]");
-            if (n < 0 || n > 20) fail(st.get(key), std::string("[steel].") + key + " must lie in 0-20");
-            *count = static_cast<int>(n);
+            *count = requireInteger(st, key, "[steel]", 0, 20);
         }
     }
     // A beam has no cross-section distortion, shear lag or stud flexibility

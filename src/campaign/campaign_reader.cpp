@@ -96,11 +96,9 @@ void CampaignReader::readRunSettings(const toml::table& root, Campaign& c) const
                 fail(m, std::string("modes: expected \"") + kEn1991Rule +
                             "\" (up to max(30 Hz, 1.5 n0, n3)), a count, or fmax_hz");
         } else {
-            const int64_t n = require<int64_t>(root, "modes", "the campaign");
-            if (n < 1 || n > 100000) fail(m, "modes must be from 1 to 100000");
             c.en1991_modes = false;
             c.base.modes = ModeRequest{};
-            c.base.modes.count = static_cast<int>(n);
+            c.base.modes.count = requireInteger(root, "modes", "the campaign", 1, 100000);
         }
     } else if (root.get("fmax_hz")) {
         c.en1991_modes = false;

@@ -22,6 +22,22 @@ void TomlReader::checkKeys(const toml::table& t, const std::vector<std::string>&
             fail(&node, "unknown key '" + std::string(key.str()) + "' in " + where);
 }
 
+int TomlReader::requireInteger(const toml::table& t, const char* key, const std::string& where, int lo,
+                               int hi) const {
+    const int64_t v = require<int64_t>(t, key, where);
+    // "[staggered] max_iterations", or the key alone at the top level.
+    const std::string name = where[0] == '[' ? where + " " + key : std::string(key);
+    if (v < lo || v > hi)
+        fail(t.get(key), name + ": expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                             ", not " + std::to_string(v));
+    return static_cast<int>(v);
+}
+
+int TomlReader::getInteger(const toml::table& t, const char* key, int fallback, const std::string& where, int lo,
+                           int hi) const {
+    return t.get(key) ? requireInteger(t, key, where, lo, hi) : fallback;
+}
+
 double TomlReader::requirePositive(const toml::table& t, const char* key, const std::string& where,
                                    bool zero_allowed) const {
     const double v = require<double>(t, key, where);

@@ -37,6 +37,11 @@ public:
         const toml::node* n = t.get(key);
         return n ? as<T>(*n, where + "." + key) : fallback;
     }
+    // An integer from lo to hi: a count that sizes something, read as 64 bits
+    // so that nothing wraps, the range named in the message.
+    int requireInteger(const toml::table& t, const char* key, const std::string& where, int lo, int hi) const;
+    int getInteger(const toml::table& t, const char* key, int fallback, const std::string& where, int lo,
+                   int hi) const;
     // A number that must be > 0 (or >= 0 when zero_allowed).
     double requirePositive(const toml::table& t, const char* key, const std::string& where,
                            bool zero_allowed = false) const;

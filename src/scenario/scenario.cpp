@@ -74,9 +74,7 @@ struct ScenarioParser {
         if (root.get("modes") && root.get("fmax_hz"))
             r.fail(root.get("fmax_hz"), "give either modes or fmax_hz, not both");
         if (root.get("modes")) {
-            const int64_t m = r.require<int64_t>(root, "modes", "the scenario");
-            if (m < 1) r.fail(root.get("modes"), "modes must be at least 1");
-            s.modes.count = static_cast<int>(m);
+            s.modes.count = r.requireInteger(root, "modes", "the scenario", 1, 100000);
         } else if (root.get("fmax_hz")) {
             s.modes.fmax_hz = r.requirePositive(root, "fmax_hz", "the scenario");
         } else {
@@ -100,9 +98,7 @@ struct ScenarioParser {
         if (speed_kmh > kMaxSpeed_kmh)
             r.fail(root.get("speed_kmh"), "speed_kmh: expected at most " + std::to_string(static_cast<int>(kMaxSpeed_kmh)));
         p.speed_m_s = kmhToMs(speed_kmh);
-        const int64_t track = r.get<int64_t>(root, "track", 1, "the scenario");
-        if (track < 1) r.fail(root.get("track"), "track must be 1 or more");
-        p.track = static_cast<int>(track);
+        p.track = r.getInteger(root, "track", 1, "the scenario", 1, 1000);
         p.front_x0_m = -r.get<double>(root, "approach_m", 10.0, "the scenario");
         if (p.front_x0_m > 0) r.fail(root.get("approach_m"), "approach_m must be >= 0 (the train starts before the bridge)");
         s.run.free_vibration_s = r.get<double>(root, "free_vibration_s", 2.0, "the scenario");
@@ -173,9 +169,7 @@ struct ScenarioParser {
             g.tolerance = r.requirePositive(*t, "tolerance", "[staggered]");
             if (g.tolerance >= 1) r.fail(t->get("tolerance"), "[staggered] tolerance must be below 1 (a relative change)");
         }
-        const int64_t it = r.get<int64_t>(*t, "max_iterations", g.max_iterations, "[staggered]");
-        if (it < 1 || it > 10000) r.fail(t->get("max_iterations"), "[staggered] max_iterations: expected 1 to 10000");
-        g.max_iterations = static_cast<int>(it);
+        g.max_iterations = r.getInteger(*t, "max_iterations", g.max_iterations, "[staggered]", 1, 10000);
     }
 
     void readMovingLoad() const {

@@ -408,7 +408,7 @@ TEST(ViaductModel, BadDescriptionsNameTheLine) {
     expectViaductError(text, "torsion_factor = 0.27", "torsion_factor = 1.5", "torsion_factor must lie in (0, 1]");
     expectViaductError(text, "web_thickness_m = 0.0101", "web_thickness_m = -0.0101", "web_thickness_m");
     expectViaductError(text, "width_m = 13.6", "width_m = 5.0", "must reach over the outer webs");
-    expectViaductError(text, "spans = 7", "first_span_number = 0\nspans = 7", "first_span_number must lie in 1-99");
+    expectViaductError(text, "spans = 7", "first_span_number = 0\nspans = 7", "first_span_number: expected an integer from 1 to 99");
     expectViaductError(text, "spans = 7\nspan_length_m = 46.0\npier_gap_m = 0.57",
                        "pier_gap_m = 0.57\nspans = 1\nspan_length_m = 46.0", "pier_gap_m applies to more than one span");
 }

@@ -459,7 +459,7 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
         {"staggered_tolerance", "studs = []", "studs = []\n[staggered]\ntolerance = 1",
          "[staggered] tolerance must be below 1"},
         {"staggered_iterations", "studs = []", "studs = []\n[staggered]\nmax_iterations = 0",
-         "[staggered] max_iterations: expected 1 to 10000"},
+         "[staggered] max_iterations: expected an integer from 1 to 10000"},
         {"staggered_unknown_key", "studs = []", "studs = []\n[staggered]\nbeta = 0.3",
          "unknown key 'beta' in [staggered]"},
         {"moving_load_step", "studs = []", "studs = []\n[moving_load]\nstep_s = 0.5",
