@@ -44,7 +44,11 @@ const fs::path& getScratchTree() {
                     fs::create_symlink(e.path(), to);
                 }
             }
-        fs::create_directories(r / "work");
+        fs::create_directories(r / "work/out");
+        if (const char* cache = std::getenv("TRAINBRIDGE_FUZZ_CACHE")) {
+            fs::create_directories(cache);
+            fs::create_directory_symlink(fs::absolute(cache), r / "work/out/cache");
+        }
         return r;
     }()};
     return tree.root;
@@ -73,9 +77,9 @@ const std::vector<HarnessRun>& getRuns() {
         {{"train", "vehicles", "fuzz.toml", {"vehicles/*.toml", "tests/testdata/*consist*.toml", "tests/testdata/coupling/*_train.toml"}},
          {"train-info", "{input}", "--json"}},
         // The moving-load solver: every key is read and checked, and the run is cheap.
-        {{"scenario", "bridge/sesia", "fuzz.toml", {"bridge/sesia/etr500y-288kmh*.toml", "bridge/sesia/viaduct-etr500y-288kmh.toml"}},
+        {{"scenario", "bridge/sesia", "fuzz.toml", {"bridge/sesia/etr500y-288kmh*.toml", "bridge/sesia/viaduct-etr500y-288kmh.toml"}, 600},
          {"run", "{input}", "--solver", "moving-load", "-o", "{work}/run"}},
-        {{"bridge", "bridge/sesia", "fuzz.toml", {"bridge/sesia/s*.toml", "bridge/verification/*.toml", "tests/testdata/bridge/*.toml"}},
+        {{"bridge", "bridge/sesia", "fuzz.toml", {"bridge/sesia/s*.toml", "bridge/verification/*.toml", "tests/testdata/bridge/*.toml"}, 600},
          {"bridge-modes", "{input}", "--modes", "6", "--json"}},
         {{"modal_file", "bridge/sesia", "fuzz.json", {"tests/fuzz/seeds/modal_file/*.json"}},
          {"bridge-modes", "{input}", "--json"}},
@@ -84,7 +88,7 @@ const std::vector<HarnessRun>& getRuns() {
         {{"records_csv", "tests/testdata/oma", "fuzz.csv", {"tests/testdata/oma/*.csv"}}, {}, readRecordsAndRate},
         {{"records_uff58", "tests/testdata/oma", "fuzz.uff", {"tests/testdata/oma/*.uff"}}, {}, readRecordsAndRate},
         {{"profile", "bridge/sesia", "fuzz.csv", {"tests/fuzz/seeds/profile/*.csv"}}, {}, readProfile},
-        {{"campaign", "bridge/sesia", "fuzz.toml", {"bridge/sesia/campaign-*.toml", "tests/testdata/campaign/*.toml"}},
+        {{"campaign", "bridge/sesia", "fuzz.toml", {"bridge/sesia/campaign-*.toml", "tests/testdata/campaign/*.toml"}, 600},
          {}, planCampaign},
     };
     return runs;

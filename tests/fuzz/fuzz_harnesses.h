@@ -18,6 +18,10 @@ struct Harness {
     std::string directory;   // of the input, relative to the source tree
     std::string file_name;   // of the input: its extension chooses the reader
     std::vector<std::string> seeds;  // shipped files (globs relative to the source tree)
+    // A run longer than this is a hang. The harnesses that solve a model's
+    // modes get minutes: the seven-span seed takes about a minute under the
+    // sanitizers with a cold cache.
+    int timeout_s = 60;
 };
 
 const std::vector<Harness>& getHarnesses();
@@ -31,7 +35,9 @@ struct Outcome {
 };
 
 // Runs one input through the harness in a scratch tree of its own under
-// $TMPDIR (made on first use: symbolic links to the shipped vehicles, bridges and test data).
+// $TMPDIR (made on first use: symbolic links to the shipped vehicles, bridges
+// and test data). The modal cache (out/cache, relative to the input's run) is
+// $TRAINBRIDGE_FUZZ_CACHE when set, so that it outlives the process.
 Outcome runHarness(const Harness& h, std::string_view input);
 
 bool isFinding(const Outcome& o);

@@ -2,6 +2,7 @@
 // environment names the harness, TRAINBRIDGE_FUZZ_HARNESS ("list" prints
 // their names), and may give TRAINBRIDGE_FUZZ_SEED_DIR, the corpus directory
 // the harness's seeds (shipped files) are copied into before fuzzing starts.
+// "list" prints each harness's name and timeout.
 #include "fuzz/fuzz_harnesses.h"
 
 #include <glob.h>
@@ -31,7 +32,7 @@ void copySeeds(const tb::fuzz::Harness& h, const std::filesystem::path& to) {
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
     const char* name = std::getenv("TRAINBRIDGE_FUZZ_HARNESS");
     if (name && std::string(name) == "list") {
-        for (const tb::fuzz::Harness& h : tb::fuzz::getHarnesses()) std::printf("%s\n", h.name.c_str());
+        for (const tb::fuzz::Harness& h : tb::fuzz::getHarnesses()) std::printf("%s %d\n", h.name.c_str(), h.timeout_s);
         std::exit(0);
     }
     harness = tb::fuzz::findHarness(name ? name : "");
