@@ -57,6 +57,7 @@ private:
     double readNumber(const TiXmlElement* e, const char* attr, double fallback,
                       bool required) const;
     Eigen::Vector3d readTriple(const TiXmlElement* e, const char* attr) const;
+    void checkVocabulary(const TiXmlElement* e) const;
     void checkNumbers(const TiXmlElement* root) const;
     void checkLinkReferences(const TiXmlElement* root) const;
     void readInertial(const TiXmlElement* link, RigidBodySpec& body) const;
@@ -114,6 +115,55 @@ Eigen::Vector3d Reader::readTriple(const TiXmlElement* e, const char* attr) cons
     Eigen::Vector3d r;
     for (int i = 0; i < 3; ++i) r[i] = parseNumber(e, attr, words[i]);
     return r;
+}
+
+// Every element and attribute this reader knows, by element: one it does not
+// (a misspelt stiffness attribute) would otherwise be dropped in silence.
+// URDF's drawing elements, <visual>, <collision> and <material>, are skipped whole.
+struct ElementRule {
+    const char* element;
+    std::vector<std::string> attributes, children;
+};
+const std::vector<ElementRule>& getVocabulary() {
+    static const std::vector<ElementRule> rules = {
+        {"robot", {"name", "version"}, {"link", "joint", "wheelset", "spring_damper"}},
+        {"link", {"name"}, {"inertial"}},
+        {"inertial", {}, {"origin", "mass", "inertia"}},
+        {"origin", {"xyz", "rpy"}, {}},
+        {"mass", {"value"}, {}},
+        {"inertia", {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"}, {}},
+        {"joint", {"name", "type"}, {"origin", "parent", "child", "dofs"}},
+        {"parent", {"link"}, {}},
+        {"child", {"link"}, {}},
+        {"dofs", {}, {}},
+        {"wheelset", {"link"}, {}},
+        {"spring_damper", {"name", "stage", "parent", "child"}, {"origin", "stiffness", "damping"}},
+        {"stiffness", {"x_N_m", "y_N_m", "z_N_m"}, {}},
+        {"damping", {"x_Ns_m", "y_Ns_m", "z_Ns_m"}, {}},
+    };
+    return rules;
+}
+
+std::string listWords(const std::vector<std::string>& words) {
+    std::string list;
+    for (const std::string& w : words) list += (list.empty() ? "" : ", ") + w;
+    return list.empty() ? "none" : list;
+}
+
+void Reader::checkVocabulary(const TiXmlElement* e) const {
+    const std::string name = e->Value();
+    const auto& rules = getVocabulary();
+    const auto rule = std::find_if(rules.begin(), rules.end(), [&](const ElementRule& r) { return name == r.element; });
+    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next())
+        if (std::find(rule->attributes.begin(), rule->attributes.end(), a->Name()) == rule->attributes.end())
+            fail(e, "<" + name + ">: unknown attribute '" + a->Name() + "' (expected " + listWords(rule->attributes) + ")");
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        const std::string child = c->Value();
+        if (child == "visual" || child == "collision" || child == "material") continue;
+        if (std::find(rule->children.begin(), rule->children.end(), child) == rule->children.end())
+            fail(c, "unknown element <" + child + "> in <" + name + "> (expected " + listWords(rule->children) + ")");
+        checkVocabulary(c);
+    }
 }
 
 // urdfdom rejects malformed numbers without a line number: check them first.
@@ -249,6 +299,7 @@ VehicleSpec Reader::read() {
     if (!root || std::string(root->Value()) != "robot")
         fail(root, "expected a URDF file with a <robot> root element");
 
+    checkVocabulary(root);
     checkNumbers(root);
     checkLinkReferences(root);
 

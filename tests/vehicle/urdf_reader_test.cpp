@@ -101,7 +101,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"bad_malformed_mass.urdf", "1OO", "expected a finite number"},
         BadInput{"bad_no_dofs.urdf", "<joint", "needs a <dofs> element"},
         BadInput{"bad_unknown_dof.urdf", "pitch", "unknown coordinate 'pitch'"},
-        BadInput{"bad_not_xml.urdf", "<mass value=\"100\"/", "not valid XML"}),
+        BadInput{"bad_not_xml.urdf", "<mass value=\"100\"/", "not valid XML"},
+        BadInput{"bad_unknown_attribute.urdf", "z_Nm", "<stiffness>: unknown attribute 'z_Nm' (expected x_N_m, y_N_m, z_N_m)"},
+        BadInput{"bad_unknown_element.urdf", "<limit", "unknown element <limit> in <joint>"}),
     [](const ::testing::TestParamInfo<BadInput>& i) {
         const std::string n = i.param.file;
         return n.substr(4, n.size() - 9);  // bad_NAME.urdf -> NAME
