@@ -55,9 +55,10 @@ std::string loadCampaignBridgeText(const Campaign& c, int index, double* fmax_hz
         s.modes = ModeRequest{};
         s.modes.fmax_hz = calcModeCutoff_hz(loadModalBridge(cb.file, first, s.cache_dir).frequency_hz);
         ModalBridge b = loadModalBridge(cb.file, s.modes, s.cache_dir);
-        if (!b.lookupOutput(cb.output.points.front()))
+        const RecoveryRow* point = b.lookupOutput(cb.output.points.front());
+        if (!point || point->quantity != "displacement")
             throw InputError(c.file, s.findLine("output.points"),
-                             "[[bridges]] points: the bridge " + cb.file + " has no output '" +
+                             "[[bridges]] points: the bridge " + cb.file + " has no displacement output '" +
                                  cb.output.points.front() + "'");
         cutoff = std::max(s.modes.fmax_hz, findCutoff(b));
         s.modes.fmax_hz = cutoff;

@@ -33,7 +33,10 @@ void runAmbient(const Options& o) {
     a.seed = o.seed;
     std::stringstream names(o.channels);
     for (std::string name; std::getline(names, name, ',');) {
-        b.findOutput(name);  // an unknown channel is an error before any work
+        // An unknown channel is an error before any work; records are accelerations, of displacement rows.
+        if (b.findOutput(name).quantity != "displacement")
+            throw InputError(o.bridge, 0, "--channels: '" + name + "' is a " + b.findOutput(name).quantity +
+                                              ", not a displacement whose acceleration a sensor records");
         a.channels.push_back(name);
     }
     if (a.channels.empty()) throw InputError(o.bridge, 0, "--channels needs at least one output");

@@ -36,13 +36,24 @@ ModalBridge loadScenarioBridge(const Scenario& s) {
     if (b.findTrackRails(track).first < 0)
         fail("track", "track = " + std::to_string(track) + ": the bridge " + s.bridge_file +
                           " has no rail lines track" + std::to_string(track) + "_left/_right");
-    for (const auto& [key, names] : {std::pair{"points", &s.output.points},
-                                     std::pair{"strains", &s.output.strains},
-                                     std::pair{"studs", &s.output.studs}})
-        for (const std::string& name : *names)
-            if (!b.lookupOutput(name))
-                fail(std::string("output.") + key, std::string("[output] ") + key + ": the bridge " +
-                                                        s.bridge_file + " has no output '" + name + "'");
+    // Each list takes the outputs of its own quantity: a displacement row read as a strain is nonsense.
+    struct List {
+        const char* key;
+        const std::vector<std::string>* names;
+        const char* quantity;
+    };
+    for (const List& l : {List{"points", &s.output.points, "displacement"}, List{"strains", &s.output.strains, "strain"},
+                          List{"studs", &s.output.studs, "force"}})
+        for (const std::string& name : *l.names) {
+            const RecoveryRow* row = b.lookupOutput(name);
+            if (!row)
+                fail(std::string("output.") + l.key, std::string("[output] ") + l.key + ": the bridge " +
+                                                          s.bridge_file + " has no output '" + name + "'");
+            if (row->quantity != l.quantity)
+                fail(std::string("output.") + l.key, std::string("[output] ") + l.key + ": '" + name + "' of " +
+                                                          s.bridge_file + " is a " + row->quantity + ", not a " +
+                                                          l.quantity);
+        }
     return b;
 }
 

@@ -447,6 +447,8 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
         {"huge_step", "max_step_s = 1e-3", "max_step_s = 0.5", ":16: [solver] max_step_s: a step above 0.1 s"},
         {"bad_accuracy", "accuracy = 1e-6", "accuracy = 2", ":15: [solver] accuracy: expected a relative error from 1e-12 up to 1"},
         {"unknown_point", "[\"midspan\"]", "[\"quarter\"]", ":20: [output] points: the bridge"},
+        {"strain_of_a_displacement", "strains = []", "strains = [\"midspan\"]",
+         ":21: [output] strains: 'midspan' of"},
         {"lowpass_above_nyquist", "strains = []", "strains = []\nlowpass_hz = 600", "half of [output] rate_hz"},
         {"unknown_solver_key", "[solver]", "[solver]\nintegrater = 1", "unknown key 'integrater' in [solver]"},
         {"damping_list_too_short", "", "damping_ratio = [0.02, 0.03]", ":1: damping_ratio: 2 ratios for modes = 10"},
