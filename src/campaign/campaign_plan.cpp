@@ -55,11 +55,14 @@ std::string loadCampaignBridgeText(const Campaign& c, int index, double* fmax_hz
         s.modes = ModeRequest{};
         s.modes.fmax_hz = calcModeCutoff_hz(loadModalBridge(cb.file, first, s.cache_dir).frequency_hz);
         ModalBridge b = loadModalBridge(cb.file, s.modes, s.cache_dir);
-        const RecoveryRow* point = b.lookupOutput(cb.output.points.front());
-        if (!point || point->quantity != "displacement")
+        const std::string& name = cb.output.points.front();
+        const RecoveryRow* point = b.lookupOutput(name);
+        if (!point)
             throw InputError(c.file, s.findLine("output.points"),
-                             "[[bridges]] points: the bridge " + cb.file + " has no displacement output '" +
-                                 cb.output.points.front() + "'");
+                             "[[bridges]] points: the bridge " + cb.file + " has no output '" + name + "'");
+        if (point->quantity != "displacement")
+            throw InputError(c.file, s.findLine("output.points"), "[[bridges]] points: '" + name + "' of " + cb.file +
+                                                                      " is a " + point->quantity + ", not a displacement");
         cutoff = std::max(s.modes.fmax_hz, findCutoff(b));
         s.modes.fmax_hz = cutoff;
         // A file that carries its own modes must reach the cutoff: a model is solved up to it.

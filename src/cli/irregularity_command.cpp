@@ -85,7 +85,7 @@ void run(const Options& o) {
     ProfileSamples samples;
     try {
         samples = makeRandomProfile(request);
-    } catch (const std::invalid_argument& e) {
+    } catch (const UnusableSettings& e) {
         std::cerr << "error: " << e.what() << "\n";
         throw CommandFailed{kExitBadInput};
     }

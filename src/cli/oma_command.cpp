@@ -156,7 +156,7 @@ void runOma(const Options& o) {
     SsiResult result;
     try {
         result = identifySsiCov(data, fs, refs, s);
-    } catch (const std::invalid_argument& e) {
+    } catch (const UnusableSettings& e) {
         throw InputError(o.records, 0, e.what());
     }
     const StabilityCriteria c;

@@ -1,6 +1,7 @@
 #include "oma/ssi_cov.h"
 
 #include "common/units.h"
+#include "common/unusable_settings.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -34,7 +35,7 @@ double calcMac(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
 SsiResult identifySsiCov(const Eigen::MatrixXd& Y, double fs, const std::vector<int>& refs,
                          const SsiOptions& options) {
     const int l = Y.rows(), N = Y.cols(), r = refs.size();
-    if (r == 0) throw std::invalid_argument("no reference channel");
+    if (r == 0) throw UnusableSettings("no reference channel");
     for (int k : refs)
         if (k < 0 || k >= l)
             throw std::out_of_range("reference channel " + std::to_string(k) + " of " + std::to_string(l));
@@ -43,11 +44,11 @@ SsiResult identifySsiCov(const Eigen::MatrixXd& Y, double fs, const std::vector<
                                          : std::max(2, (options.max_order + r - 1) / r);
     // ... and the Toeplitz matrix (l i x r i) as many singular values.
     if (l * i < options.max_order || r * i < options.max_order)
-        throw std::invalid_argument(std::to_string(i) + " block rows x " + std::to_string(r) +
+        throw UnusableSettings(std::to_string(i) + " block rows x " + std::to_string(r) +
                                     " reference channels (of " + std::to_string(l) + ") below the largest model order " +
                                     std::to_string(options.max_order));
     if (N < 2 * i + 10 * l)
-        throw std::invalid_argument("too few samples for " + std::to_string(i) + " block rows");
+        throw UnusableSettings("too few samples for " + std::to_string(i) + " block rows");
 
     Eigen::MatrixXd Yref(r, N);
     for (int k = 0; k < r; ++k) Yref.row(k) = Y.row(refs[k]);

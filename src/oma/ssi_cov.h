@@ -29,7 +29,7 @@ struct SsiResult {
 
 // records: channels x samples, sampled at fs_hz; refs: indices of the
 // reference channels. Throws std::out_of_range for a reference index that is
-// no channel, std::invalid_argument for no reference, for block rows too few
+// no channel, UnusableSettings for no reference, for block rows too few
 // to hold the largest order (channels x block rows and references x block
 // rows must reach it) and for records too short for the block rows.
 SsiResult identifySsiCov(const Eigen::MatrixXd& records, double fs_hz,

@@ -77,7 +77,7 @@ std::shared_ptr<const IrregularityProfile> makeScenarioIrregularity(const Scenar
         request.length_m = std::max(path.to_m - path.from_m + 2 * margin, g.max_wavelength_m);
         try {
             samples = makeRandomProfile(request);
-        } catch (const std::invalid_argument& e) {
+        } catch (const UnusableSettings& e) {
             throw InputError(s.file, s.findLine("irregularity"), std::string("[irregularity]: ") + e.what());
         }
     } else {

@@ -84,9 +84,11 @@ Results runMonolithic(const Train& train, const ModalBridge& bridge, const RunSe
     for (int k = 0; k < samples; ++k) {
         const double t = k / settings.output_rate_hz;
         if (k > 0) {
+            // Simbody's own failures (a step too small, a step that failed) are the run's
+            // divergence; ours pass on as what they are.
             try {
                 stepper.stepTo(t);
-            } catch (const std::exception& e) {
+            } catch (const SimTK::Exception::Base& e) {
                 std::ostringstream m;
                 m << "the simulation diverged at t = " << integrator->getTime()
                   << " s: the integrator failed (" << e.what() << ")";

@@ -3,6 +3,7 @@
 #include "track/profile_generator.h"
 
 #include "common/units.h"
+#include "common/unusable_settings.h"
 
 #include <unsupported/Eigen/FFT>
 
@@ -30,7 +31,7 @@ std::string formatNumber(double v) {
 
 void requirePositive(double v, const char* what) {
     if (!std::isfinite(v) || v <= 0)
-        throw std::invalid_argument(std::string("track profile: ") + what + " " + formatNumber(v) +
+        throw UnusableSettings(std::string("track profile: ") + what + " " + formatNumber(v) +
                                     ", expected a positive number");
 }
 
@@ -75,26 +76,26 @@ ProfileSamples makeRandomProfile(const ProfileRequest& r) {
     requirePositive(r.max_wavelength_m, "maximum wavelength (m)");
     requirePositive(r.length_m, "length (m)");
     if (!std::isfinite(r.start_x_m))
-        throw std::invalid_argument("track profile: start x " + formatNumber(r.start_x_m) + " m, expected a number");
+        throw UnusableSettings("track profile: start x " + formatNumber(r.start_x_m) + " m, expected a number");
     if (r.min_wavelength_m >= r.max_wavelength_m)
-        throw std::invalid_argument("track profile: minimum wavelength " + formatNumber(r.min_wavelength_m) +
+        throw UnusableSettings("track profile: minimum wavelength " + formatNumber(r.min_wavelength_m) +
                                     " m, expected less than the maximum wavelength " +
                                     formatNumber(r.max_wavelength_m) + " m");
     if (r.length_m < r.max_wavelength_m)
-        throw std::invalid_argument("track profile: length " + formatNumber(r.length_m) +
+        throw UnusableSettings("track profile: length " + formatNumber(r.length_m) +
                                     " m, expected at least the maximum wavelength " +
                                     formatNumber(r.max_wavelength_m) + " m");
     const double spacing_m = r.spacing_m ? *r.spacing_m : r.min_wavelength_m / kDefaultSamplesPerWave;
     requirePositive(spacing_m, "sample spacing (m)");
     if (spacing_m > r.min_wavelength_m / kMinSamplesPerWave)
-        throw std::invalid_argument("track profile: sample spacing " + formatNumber(spacing_m) +
+        throw UnusableSettings("track profile: sample spacing " + formatNumber(spacing_m) +
                                     " m, expected at most a quarter of the minimum wavelength (" +
                                     formatNumber(r.min_wavelength_m / kMinSamplesPerWave) + " m)");
     // Up to the first sample at or past the end; the tolerance keeps a length
     // that is a whole number of spacings from getting one sample more.
     const double intervals = std::ceil(r.length_m / spacing_m * (1 - 1e-12));
     if (intervals + 1 > kMaxSamples)
-        throw std::invalid_argument("track profile: " + formatNumber(intervals + 1) +
+        throw UnusableSettings("track profile: " + formatNumber(intervals + 1) +
                                     " samples (length / spacing), expected at most " + std::to_string(kMaxSamples));
     const int n_samples = static_cast<int>(intervals) + 1;
     int n_grid = 1;
@@ -105,7 +106,7 @@ ProfileSamples makeRandomProfile(const ProfileRequest& r) {
     const int k_first = static_cast<int>(std::ceil(period_m / r.max_wavelength_m));
     const int k_last = static_cast<int>(std::floor(period_m / r.min_wavelength_m));
     if (k_first > k_last)
-        throw std::invalid_argument("track profile: the band " + formatNumber(r.min_wavelength_m) + " - " +
+        throw UnusableSettings("track profile: the band " + formatNumber(r.min_wavelength_m) + " - " +
                                     formatNumber(r.max_wavelength_m) + " m holds no wavelength L / k of the grid's period L = " +
                                     formatNumber(period_m) + " m, expected a wider band or a longer profile");
 

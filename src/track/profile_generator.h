@@ -47,7 +47,7 @@ struct ProfileRequest {
 // and adding a kind changes no other. The values agree across machines to
 // rounding (the FFT's twiddles come from the C library's cos and sin).
 //
-// std::invalid_argument, naming the value and what was expected, for a
+// UnusableSettings, naming the value and what was expected, for a
 // request that is not positive and finite where it must be, a band whose
 // minimum is not below its maximum, a spacing that does not resolve the
 // shortest wavelength (fewer than 4 samples per wave), a length shorter than
