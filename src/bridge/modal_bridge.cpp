@@ -119,6 +119,7 @@ ModalBridge ModalFileReader::readDocument(const nlohmann::json& j) {
                        "output " + r.name);
         b.outputs.push_back(r);
     }
+    checkModalRanges(b, path_);
     return b;
 }
 
@@ -179,6 +180,22 @@ const RecoveryRow* ModalBridge::lookupOutput(const std::string& output) const {
 const RecoveryRow& ModalBridge::findOutput(const std::string& output) const {
     if (const RecoveryRow* r = lookupOutput(output)) return *r;
     throw InputError(name, 0, "no output named '" + output + "' in the bridge");
+}
+
+void checkModalRanges(const ModalBridge& b, const std::string& source) {
+    for (int i = 0; i < b.getModeCount(); ++i)
+        if (!(b.frequency_hz[i] > 0 && b.frequency_hz[i] <= 1e5) || !(b.damping_ratio[i] >= 0 && b.damping_ratio[i] < 1))
+            throw InputError(source, 0, "mode " + std::to_string(i + 1) + ": expected a frequency above 0 up to 100 kHz "
+                                        "and a damping ratio from 0 up to 1");
+    auto checkValues = [&](const Eigen::MatrixXd& A, const std::string& what) {
+        if (!(A.array().abs() <= 1e10).all())
+            throw InputError(source, 0, what + ": a value that is not a finite number of at most 1e10");
+    };
+    for (const RailLine& r : b.rail_lines) {
+        checkValues(r.vertical_m, "rail line " + r.name + " (vertical)");
+        checkValues(r.lateral_m, "rail line " + r.name + " (lateral)");
+    }
+    for (const RecoveryRow& o : b.outputs) checkValues(o.row, "output " + o.name);
 }
 
 ModalBridge keepModes(ModalBridge b, int n) {

@@ -69,6 +69,12 @@ struct ModalBridge {
     const RecoveryRow& findOutput(const std::string& name) const;    // throws if absent
 };
 
+// InputError naming `source` for values out of any bridge's range, which the
+// modal file and table readers both check: frequencies above 0 up to 100 kHz,
+// damping ratios from 0 up to 1, mode-shape and output values finite and at
+// most 1e10 (a mass-normalised shape of a 1 kg structure is about 1).
+void checkModalRanges(const ModalBridge& bridge, const std::string& source);
+
 // The first `count` modes of a bridge (count <= its mode count), every
 // per-mode array cut to them.
 ModalBridge keepModes(ModalBridge bridge, int count);

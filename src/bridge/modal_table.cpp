@@ -102,6 +102,7 @@ ModalBridge readModalTable(const std::string& path) {
         b.rail_lines.push_back(r);
     }
     b.descriptions.assign(modes, "");
+    checkModalRanges(b, path);
     return b;
 }
 
