@@ -75,6 +75,7 @@ ModalBridge readAnalyticBridge(const std::string& path) {
     }
     ModalBridge b = makeSimplySupportedBridge(s);
     b.name = path;
+    checkModalRanges(b, path);  // EI and the mass give the frequencies: 1e308 N m2 is no beam
     return b;
 }
 

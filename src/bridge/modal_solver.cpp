@@ -295,6 +295,9 @@ ModalSolution solveModes(const Eigen::SparseMatrix<double>& K, const Eigen::Spar
         sol.omega2[i] = m.lambda[i];
         sol.shapes.col(i) = m.shapes[i];
     }
+    if (!sol.omega2.allFinite() || !sol.shapes.allFinite())
+        throw ResultError(source + ": the modal solver's frequencies or shapes are not finite: are the model's "
+                                   "stiffnesses and masses within a few orders of magnitude of each other?");
     return sol;
 }
 

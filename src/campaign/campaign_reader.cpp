@@ -21,8 +21,10 @@ public:
 private:
     std::string findPath(const toml::table& t, const char* key, const std::string& where) const {
         const std::filesystem::path p = dir_ / require<std::string>(t, key, where);
-        if (!std::filesystem::is_regular_file(p))
-            fail(t.get(key), where + "." + key + ": no file " + p.lexically_normal().string());
+        std::error_code ec;  // a name too long, a directory it cannot search
+        if (!std::filesystem::is_regular_file(p, ec))
+            fail(t.get(key), where + "." + key + ": no file " + p.lexically_normal().string() +
+                                 (ec ? " (" + ec.message() + ")" : ""));
         return p.lexically_normal().string();
     }
     std::vector<std::string> getNames(const toml::table& t, const char* key, std::vector<std::string> fallback,

@@ -48,7 +48,7 @@ std::string runCampaignCase(const CampaignPlan& plan, int index) {
             record["status"] = "diverged";
             record["reason"] = "the peak of " + bad + " is not a finite number";
         }
-    } catch (const SimulationDiverged& e) {
+    } catch (const ResultError& e) {  // a run that diverged, a modal solve that failed
         record["status"] = "diverged";
         record["reason"] = e.what();
     } catch (const InputError& e) {

@@ -217,7 +217,8 @@ void addBridgeModesCommand(CLI::App& app) {
                     "Write the modal file (JSON) that solvers read, or a modal table (.csv)")
         ->check(kNonEmptyPath);
     cmd->add_option("--export-matrices", o->export_dir,
-                    "Write K.mtx and M.mtx (Matrix Market) of the independent dofs to DIR");
+                    "Write K.mtx and M.mtx (Matrix Market) of the independent dofs to DIR")
+        ->check(kNonEmptyPath);
     cmd->callback([o] { runBridgeModes(*o); });
 }
 

@@ -89,6 +89,10 @@ nlohmann::json calcPointsJson(const std::vector<Channel>& channels,
 void runComfort(const Options& o) {
     const Records rec = readRecords(o.records);
     const double fs = findRecordsSampleRate(rec, o.fs_hz, o.records);
+    // The indices' blocks are 1 s and 5 s long, and EN 12299's weightings reach 100 Hz.
+    if (!(fs >= 10))
+        throw InputError(o.records, 0, "records sampled at " + std::to_string(fs) +
+                                           " Hz: the comfort indices need at least 10 Hz (200 Hz keeps the weightings' band)");
     const std::vector<Channel> channels = findChannels(rec, o.records);
     const ComfortWeighting vertical = *findNamed(kVerticalWeightingNames, o.vertical_weighting);  // checked by CLI11
 

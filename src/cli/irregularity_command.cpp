@@ -7,12 +7,14 @@
 #include "common/units.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
+#include "io/output_error.h"
 #include "scenario/scenario_track.h"
 #include "track/irregularity_profile.h"
 #include "track/profile_generator.h"
 #include "track/track_spectrum.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -89,10 +91,18 @@ void run(const Options& o) {
         std::cerr << "error: " << e.what() << "\n";
         throw CommandFailed{kExitBadInput};
     }
-    const std::filesystem::path parent = std::filesystem::path(o.output).parent_path();
-    if (!parent.empty()) makeOutputDirectory(parent.string());
-    writeFileAtomically(o.output, "the irregularity profile", [&](std::ostream& f) { writeProfileCsv(f, samples); });
+    // Two files, both or neither: the target spectrum first, removed if the profile then fails.
+    for (const std::string& path : {o.output, o.target_psd}) {
+        const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+        if (!path.empty() && !parent.empty()) makeOutputDirectory(parent.string());
+    }
     if (!o.target_psd.empty()) writeTargetPsd(o.target_psd, *spectrum, lo, hi);
+    try {
+        writeFileAtomically(o.output, "the irregularity profile", [&](std::ostream& f) { writeProfileCsv(f, samples); });
+    } catch (const OutputError&) {
+        if (!o.target_psd.empty()) std::remove(o.target_psd.c_str());
+        throw;
+    }
     IrregularitySettings described;
     described.spectrum = *spectrum;
     described.min_wavelength_m = lo;
@@ -123,7 +133,8 @@ void addIrregularityCommand(CLI::App& app) {
     cmd->add_option("--seed", o->seed, "Random seed (default 1): the same seed, the same profile on every machine")
         ->check(integerIn(0, 9223372036854775807LL));
     cmd->add_option("-o,--output", o->output, "Profile CSV (default out/irregularity.csv)")->check(kNonEmptyPath);
-    cmd->add_option("--target-psd", o->target_psd, "Also write the spectrum's target PSDs over the band to this CSV");
+    cmd->add_option("--target-psd", o->target_psd, "Also write the spectrum's target PSDs over the band to this CSV")
+        ->check(kNonEmptyPath);
     cmd->callback([o] { run(*o); });
 }
 

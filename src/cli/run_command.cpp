@@ -54,7 +54,7 @@ Results runScenarioSolver(const Scenario& s, SolverKind solver, const Train& tra
                       << r.first_unconverged_time_s << " s); results written, see summary.json iterations\n";
         return r;
     } catch (const SimulationDiverged& e) {
-        std::cerr << "\ntrainbridge " << command << ": " << getSolverName(solver) << ": " << e.what()
+        std::cerr << "\nerror: " << command << ", " << getSolverName(solver) << " solver: " << e.what()
                   << "; nothing written\n";
         throw CommandFailed{kExitDiverged};
     }

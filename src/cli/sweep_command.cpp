@@ -47,11 +47,13 @@ void sweep(const Options& o) {
     std::vector<nlohmann::json> summaries;
     const std::string& point = s.output.points.front();
     for (size_t k = 0; k < records.size(); ++k) {
-        if (records[k]["status"] != "ok") {
-            std::cerr << "trainbridge sweep: " << speeds[k] << " km/h " << records[k]["status"].get<std::string>()
-                      << ": " << records[k]["reason"].get<std::string>()
-                      << "; sweep.json not written (the speeds that ran are kept in " << o.output_dir << "/cases)\n";
-            throw CommandFailed{kExitDiverged};
+        // A speed the scenario cannot run is bad input, a run that diverged exit 3, a fault a bug.
+        const std::string status = records[k]["status"];
+        if (status != "ok") {
+            std::cerr << "error: sweep at " << speeds[k] << " km/h " << status << ": "
+                      << records[k]["reason"].get<std::string>() << "; sweep.json not written (the speeds that ran are kept in "
+                      << o.output_dir << "/cases)\n";
+            throw CommandFailed{status == "failed" ? kExitBadInput : status == "diverged" ? kExitDiverged : kExitInternalError};
         }
         summaries.push_back(records[k]["summary"]);
         std::fprintf(stderr, "  %6.1f km/h: %s %.4g mm (%.2f s)\n", speeds[k], point.c_str(),

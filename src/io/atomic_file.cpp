@@ -2,6 +2,7 @@
 
 #include "common/result_error.h"
 #include "io/output_error.h"
+#include "io/output_set.h"
 
 #include <unistd.h>
 
@@ -76,20 +77,20 @@ void writeFileAtomically(const std::string& path, const std::string& what,
     if (!std::isfinite(refused)) {
         std::remove(tmp.c_str());
         std::ostringstream m;
-        m << path << ": " << what << " would hold " << refused << ", not a finite number";
+        m << findVisiblePath(path) << ": " << what << " would hold " << refused << ", not a finite number";
         throw ResultError(m.str());
     }
     if (!error && std::rename(tmp.c_str(), path.c_str()) != 0) error = errno;
     if (error) {
         std::remove(tmp.c_str());
-        throw OutputError(path, what + ": " + std::strerror(error));
+        throw OutputError(findVisiblePath(path), what + ": " + std::strerror(error));
     }
 }
 
 void writeJsonAtomically(const std::string& path, const std::string& what, const nlohmann::json& j,
                          int indent) {
     if (const std::string at = findNonFinite(j, ""); !at.empty())
-        throw ResultError(path + ": " + what + " would hold a number that is not finite at " + at);
+        throw ResultError(findVisiblePath(path) + ": " + what + " would hold a number that is not finite at " + at);
     writeFileAtomically(path, what, [&](std::ostream& out) { out << j.dump(indent) << "\n"; });
 }
 

@@ -2,6 +2,7 @@
 
 #include "io/input_error.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -22,7 +23,13 @@ std::string readInputText(const std::string& path, const std::string& what) {
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) throw InputError(path, 0, "cannot read " + what + ": " + std::strerror(errno ? errno : EIO));
-    return text.str();
+    // No format read here (TOML, JSON, CSV, URDF, UFF) holds a NUL byte, and
+    // some parsers stop at one, ignoring what follows.
+    const std::string s = text.str();
+    if (const size_t nul = s.find('\0'); nul != std::string::npos)
+        throw InputError(path, static_cast<int>(std::count(s.begin(), s.begin() + nul, '\n')) + 1,
+                         "a NUL byte: " + what + " must be text");
+    return s;
 }
 
 }  // namespace tb

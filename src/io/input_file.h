@@ -1,5 +1,6 @@
 // The one way an input file is read: whole, or InputError naming the file
-// and what is wrong with it (missing, a directory, unreadable: the system's reason).
+// and what is wrong with it (missing, a directory, unreadable: the system's
+// reason; a NUL byte, with its line).
 #pragma once
 
 #include <string>

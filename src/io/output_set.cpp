@@ -62,9 +62,18 @@ void replaceByLink(const fs::path& link, const fs::path& target) {
 
 }  // namespace
 
+std::string findVisiblePath(const std::string& path) {
+    const std::string marker = std::string("/") + kSetsFolder + "/set-";
+    const size_t at = path.find(marker);
+    if (at == std::string::npos) return path;
+    const size_t end = path.find('/', at + marker.size());
+    return end == std::string::npos ? path : path.substr(0, at) + path.substr(end);
+}
+
 OutputSet::OutputSet(std::string dir) : dir_(std::move(dir)) {
     std::error_code ec;
     if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec)) fail(dir_, std::make_error_code(std::errc::not_a_directory));
+    made_dir_ = !fs::exists(dir_, ec);
     fs::create_directories(dir_, ec);
     if (ec) fail(dir_, ec);
     const fs::path sets = fs::path(dir_) / kSetsFolder;
@@ -79,8 +88,11 @@ OutputSet::OutputSet(std::string dir) : dir_(std::move(dir)) {
 
 OutputSet::~OutputSet() {
     if (!committed_) {
+        // What this set made, and only if nothing else came into it.
         std::error_code ec;
         fs::remove_all(set_dir_, ec);
+        fs::remove(fs::path(dir_) / kSetsFolder, ec);  // removes an empty directory only
+        if (made_dir_) fs::remove(dir_, ec);
     }
     // A signal held meanwhile is delivered now, to a directory holding one whole set.
     pthread_sigmask(SIG_SETMASK, &previous_mask_, nullptr);

@@ -24,6 +24,10 @@
 
 namespace tb {
 
+// PATH as the user sees it: DIR/NAME for a file written into a set's
+// directory (DIR/.trainbridge/set-.../NAME), any other path unchanged.
+std::string findVisiblePath(const std::string& path);
+
 class OutputSet {
 public:
     // Makes DIR (and its parents) and the new set's directory; OutputError
@@ -43,6 +47,7 @@ private:
     std::string dir_, set_dir_;
     sigset_t held_{}, previous_mask_{};
     bool committed_ = false;
+    bool made_dir_ = false;  // DIR did not exist before this set
 };
 
 }  // namespace tb

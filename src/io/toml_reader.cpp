@@ -3,8 +3,19 @@
 #include "io/input_file.h"
 
 #include <algorithm>
+#include <sstream>
 
 namespace tb {
+namespace {
+
+// A key as a message names it: "[staggered] max_iterations", "axles[1].static_load_kN",
+// or alone where `where` is the whole file ("the scenario").
+std::string nameKey(const std::string& where, const char* key) {
+    if (where[0] == '[') return where + " " + key;
+    return where.rfind("the ", 0) == 0 ? std::string(key) : where + "." + key;
+}
+
+}  // namespace
 
 toml::table TomlReader::parse() const {
     try {
@@ -25,8 +36,7 @@ void TomlReader::checkKeys(const toml::table& t, const std::vector<std::string>&
 int TomlReader::requireInteger(const toml::table& t, const char* key, const std::string& where, int lo,
                                int hi) const {
     const int64_t v = require<int64_t>(t, key, where);
-    // "[staggered] max_iterations", or the key alone at the top level.
-    const std::string name = where[0] == '[' ? where + " " + key : std::string(key);
+    const std::string name = nameKey(where, key);
     if (v < lo || v > hi)
         fail(t.get(key), name + ": expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
                              ", not " + std::to_string(v));
@@ -36,6 +46,18 @@ int TomlReader::requireInteger(const toml::table& t, const char* key, const std:
 int TomlReader::getInteger(const toml::table& t, const char* key, int fallback, const std::string& where, int lo,
                            int hi) const {
     return t.get(key) ? requireInteger(t, key, where, lo, hi) : fallback;
+}
+
+double TomlReader::requireInRange(const toml::table& t, const char* key, const std::string& where, double lo,
+                                  double hi, bool lo_allowed) const {
+    const double v = require<double>(t, key, where);
+    if (!((v > lo || (lo_allowed && v == lo)) && v <= hi)) {
+        std::ostringstream m;
+        m << nameKey(where, key) << ": expected a number "
+          << (lo_allowed ? "from " : "above ") << lo << (lo_allowed ? " to " : " up to ") << hi << ", not " << v;
+        fail(t.get(key), m.str());
+    }
+    return v;
 }
 
 double TomlReader::requirePositive(const toml::table& t, const char* key, const std::string& where,

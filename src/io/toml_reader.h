@@ -42,6 +42,9 @@ public:
     int requireInteger(const toml::table& t, const char* key, const std::string& where, int lo, int hi) const;
     int getInteger(const toml::table& t, const char* key, int fallback, const std::string& where, int lo,
                    int hi) const;
+    // A number within its physical range: above lo (at lo too when lo_allowed) up to hi.
+    double requireInRange(const toml::table& t, const char* key, const std::string& where, double lo, double hi,
+                          bool lo_allowed = false) const;
     // A number that must be > 0 (or >= 0 when zero_allowed).
     double requirePositive(const toml::table& t, const char* key, const std::string& where,
                            bool zero_allowed = false) const;

@@ -51,6 +51,8 @@ Records readRecordsCsv(const std::string& path) {
     r.data = Eigen::Map<Eigen::MatrixXd>(values.data(), r.channels.size(), n);
     if (has_time) {
         const double dt = (times.back() - times.front()) / (n - 1);
+        if (!(dt > 0 && 1 / dt <= 1e6))
+            throw InputError(path, 0, "time_s must increase, by a step of at least 1 microsecond (1 MHz)");
         for (int k = 1; k < n; ++k)
             if (!(std::abs(times[k] - times[k - 1] - dt) <= 1e-6 * dt + 1e-12))
                 throw InputError(path, 0, "time_s is not uniformly sampled (sample " +
@@ -92,8 +94,8 @@ Records readRecordsUff58(const std::string& path) {
         if (ordinate_type != 2 && ordinate_type != 4)
             throw InputError(path, head + 7, "ordinate type " + std::to_string(ordinate_type) +
                                                  ": only real data (2 single, 4 double) is read");
-        if (even != 1 || !(dx > 0))
-            throw InputError(path, head + 7, "only evenly sampled data with a positive step is read");
+        if (even != 1 || !(dx >= 1e-6))
+            throw InputError(path, head + 7, "only evenly sampled data with a step of at least 1 microsecond is read");
         if (dt > 0 && std::abs(dx / dt - 1) > 1e-9)
             throw InputError(path, head + 7, "sampling differs from the first channel's");
         dt = dx;

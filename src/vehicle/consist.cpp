@@ -40,8 +40,8 @@ Train ConsistReader::readAxleLoads(const toml::table& root) {
         if (!t) fail(&n, where + ": expected { distance_from_front_m = ..., static_load_kN = ... }");
         checkKeys(*t, {"distance_from_front_m", "static_load_kN"}, where);
         AxleLoad a;
-        a.distance_from_front_m = requirePositive(*t, "distance_from_front_m", where, true);
-        a.static_load_N = 1e3 * requirePositive(*t, "static_load_kN", where);
+        a.distance_from_front_m = requireInRange(*t, "distance_from_front_m", where, 0, 1e4, true);
+        a.static_load_N = 1e3 * requireInRange(*t, "static_load_kN", where, 0, 1e4);
         if (train.axle_loads.empty() && a.distance_from_front_m != 0)
             fail(t->get("distance_from_front_m"), where + ": the first axle is the train's front, at 0 m");
         if (!train.axle_loads.empty() && a.distance_from_front_m <= train.axle_loads.back().distance_from_front_m)
@@ -70,10 +70,10 @@ Train ConsistReader::readConsist(const toml::table& root) {
         checkKeys(*t, {"file", "length_m", "floor_height_m"}, where);
         VehicleType type;
         type.name = std::string(key.str());
-        type.length_m = requirePositive(*t, "length_m", where);
+        type.length_m = requireInRange(*t, "length_m", where, 0, 1000);
         type.file = (dir / require<std::string>(*t, "file", where)).string();
         type.spec = readVehicleSpec(type.file);
-        if (t->get("floor_height_m")) type.floor_height_m = requirePositive(*t, "floor_height_m", where);
+        if (t->get("floor_height_m")) type.floor_height_m = requireInRange(*t, "floor_height_m", where, 0, 10);
         if (type.spec.findWheelsets().empty())
             fail(t->get("file"), where + ": " + type.file + " has no <wheelset>: nothing of the vehicle rests on the rails");
         for (int w : type.spec.findWheelsets()) {

@@ -88,9 +88,10 @@ double Reader::parseNumber(const TiXmlElement* e, const char* attr,
     std::istringstream in(text);
     double v;
     std::string rest;
-    if (!(in >> v) || (in >> rest) || !std::isfinite(v))
+    // 1e12 bounds every quantity a vehicle file holds (N/m, N s/m, kg, kg m2, m).
+    if (!(in >> v) || (in >> rest) || !(std::abs(v) <= 1e12))
         fail(e, std::string("<") + e->Value() + " " + attr + "=\"" + text +
-                    "\">: expected a finite number");
+                    "\">: expected a finite number of at most 1e12");
     return v;
 }
 
@@ -157,11 +158,15 @@ void Reader::checkVocabulary(const TiXmlElement* e) const {
     for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next())
         if (std::find(rule->attributes.begin(), rule->attributes.end(), a->Name()) == rule->attributes.end())
             fail(e, "<" + name + ">: unknown attribute '" + a->Name() + "' (expected " + listWords(rule->attributes) + ")");
+    std::map<std::string, int> seen;
     for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
         const std::string child = c->Value();
         if (child == "visual" || child == "collision" || child == "material") continue;
         if (std::find(rule->children.begin(), rule->children.end(), child) == rule->children.end())
             fail(c, "unknown element <" + child + "> in <" + name + "> (expected " + listWords(rule->children) + ")");
+        // The robot lists its parts; inside a part each element is one value.
+        if (name != "robot" && seen[child]++)
+            fail(c, "<" + child + "> given twice in <" + name + ">");
         checkVocabulary(c);
     }
 }
@@ -298,6 +303,9 @@ VehicleSpec Reader::read() {
     const TiXmlElement* root = doc.RootElement();
     if (!root || std::string(root->Value()) != "robot")
         fail(root, "expected a URDF file with a <robot> root element");
+    for (const TiXmlNode* n = root->NextSibling(); n; n = n->NextSibling())
+        if (n->Type() != TiXmlNode::TINYXML_COMMENT)
+            throw InputError(path_, n->Row(), "text after </robot>: a URDF file holds one robot");
 
     checkVocabulary(root);
     checkNumbers(root);

@@ -58,7 +58,7 @@ INSTANTIATE_TEST_SUITE_P(
     Files, ConsistBadInput,
     ::testing::Values(
         BadConsist{"bad_consist_unknown_type.toml", 2, "no vehicle type 'wagon'"},
-        BadConsist{"bad_consist_negative_length.toml", 6, "length_m must be positive"},
+        BadConsist{"bad_consist_negative_length.toml", 6, "length_m: expected a number above 0 up to 1000, not -5"},
         BadConsist{"bad_consist_missing_file.toml", 0, "no_such_vehicle.urdf: cannot open"},
         BadConsist{"bad_consist_unknown_key.toml", 7, "unknown key 'width_m' in types.beam"},
         BadConsist{"bad_consist_syntax.toml", 4, "bad_consist_syntax.toml:4"},

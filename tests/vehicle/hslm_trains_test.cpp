@@ -109,7 +109,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadAxles{"front_not_at_zero", "name = \"t\"\naxles = [\n { distance_from_front_m = 2, static_load_kN = 100 },\n]\n",
                  3, "the first axle is the train's front, at 0 m"},
         BadAxles{"zero_load", "name = \"t\"\naxles = [\n { distance_from_front_m = 0, static_load_kN = 0 },\n]\n", 3,
-                 "axles[1].static_load_kN must be positive"},
+                 "axles[1].static_load_kN: expected a number above 0 up to 10000, not 0"},
         BadAxles{"unknown_key",
                  "name = \"t\"\naxles = [\n { distance_from_front_m = 0, load_kN = 100 },\n]\n", 3,
                  "unknown key 'load_kN' in axles[1]"},
