@@ -1,6 +1,6 @@
 // The one way an input file is read: whole, or InputError naming the file
 // and what is wrong with it (missing, a directory, unreadable: the system's
-// reason; a NUL byte, with its line).
+// reason; a NUL byte or text that is not UTF-8, with its line).
 #pragma once
 
 #include <string>

@@ -37,5 +37,27 @@ TEST(InputFile, AMissingFileAndADirectoryAreNamedWithWhatIsWrong) {
     fs::remove_all(dir);
 }
 
+TEST(InputFile, TextThatIsNotUtf8OrHoldsANulIsRefusedWithItsLine) {
+    const fs::path dir = fs::temp_directory_path() / ("tb-input-utf8-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string path = (dir / "car.urdf").string();
+    auto lineOf = [&](const std::string& text) {
+        std::ofstream(path, std::ios::binary) << text;
+        try {
+            readInputText(path, "the vehicle file");
+        } catch (const InputError& e) {
+            return e.getLine();
+        }
+        return 0;
+    };
+    EXPECT_EQ(lineOf("<robot>\n<!-- \xA1 -->\n"), 2);           // a continuation byte alone
+    EXPECT_EQ(lineOf("a\nb\nname=\"\xC3\"\n"), 3);             // a character cut short
+    EXPECT_EQ(lineOf("\xC0\xAF"), 1);                              // an overlong '/'
+    EXPECT_EQ(lineOf("\xED\xA0\x80"), 1);                          // a surrogate
+    EXPECT_EQ(lineOf(std::string("x\n\0 garbage", 11)), 2);         // a NUL byte
+    EXPECT_EQ(lineOf("Sesia \xE2\x80\x93 span 2, \xC2\xB0, \xF0\x9F\x9A\x84\n"), 0);  // UTF-8 is read
+    fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace tb

@@ -13,7 +13,8 @@
     <parent link="track"/>
     <child link="mass"/>
     <origin xyz="0 0 1"/>
-
+    <origin xyz="5 0 1"/>
+    <dofs>z</dofs>
   </joint>
   <spring_damper name="spring" parent="track" child="mass">
     <origin xyz="0 0 0.5"/>
