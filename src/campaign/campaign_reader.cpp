@@ -27,35 +27,6 @@ private:
                                  (ec ? " (" + ec.message() + ")" : ""));
         return p.lexically_normal().string();
     }
-    std::vector<std::string> getNames(const toml::table& t, const char* key, std::vector<std::string> fallback,
-                                      const std::string& where) const {
-        const toml::node* n = t.get(key);
-        if (!n) return fallback;
-        const toml::array* a = n->as_array();
-        if (!a) fail(n, where + "." + key + ": expected an array of names");
-        std::vector<std::string> out;
-        for (const toml::node& e : *a) {
-            if (!e.is_string()) fail(&e, where + "." + key + ": expected names (strings)");
-            out.push_back(*e.value<std::string>());
-        }
-        return out;
-    }
-    template <class E, std::size_t N>
-    E getNamed(const toml::table& t, const char* key, E fallback, const NameTable<E, N>& names,
-               const std::string& where) const {
-        const toml::node* n = t.get(key);
-        if (!n) return fallback;
-        const std::optional<std::string> name = n->value<std::string>();
-        const std::optional<E> v = name ? findNamed(names, *name) : std::nullopt;
-        if (!v) fail(n, where + "." + key + ": expected one of " + joinNames(names));
-        return *v;
-    }
-    template <class E, std::size_t N>
-    static std::string joinNames(const NameTable<E, N>& names) {
-        std::string s;
-        for (const std::string& n : tb::getNames(names)) s += (s.empty() ? "\"" : ", \"") + n + "\"";
-        return s;
-    }
     const toml::array* findArrayOfTables(const toml::table& root, const char* key) const {
         const toml::node* n = root.get(key);
         if (!n || !n->is_array_of_tables() || n->as_array()->empty())
@@ -129,16 +100,18 @@ void CampaignReader::readBridges(const toml::table& root, Campaign& c) const {
         for (const CampaignBridge& other : c.bridges)
             if (other.name == b.name)
                 fail(&t, where + ": a second bridge named '" + b.name + "' (give each a name)");
-        b.type = getNamed(t, "type", BridgeType::SteelComposite, kBridgeTypeNames, where);
+        b.type = getNamed(t, "type", BridgeType::SteelComposite, kBridgeTypeNames,
+                          where + ".type: expected one of " + listNames(kBridgeTypeNames, "\"", ", "));
         if (c.en1991_damping) {
             if (!t.get("type"))
                 fail(&t, where + " needs the key 'type' (a row of EN 1991-2 Table 6.6: " +
-                             joinNames(kBridgeTypeNames) + ") for its damping");
+                             listNames(kBridgeTypeNames, "\"", ", ") + ") for its damping");
             b.span_m = requirePositive(t, "span_m", where);
         } else if (t.get("span_m")) {
             b.span_m = requirePositive(t, "span_m", where);
         }
-        b.track = getNamed(t, "track", TrackType::Ballasted, kTrackTypeNames, where);
+        b.track = getNamed(t, "track", TrackType::Ballasted, kTrackTypeNames,
+                           where + ".track: expected one of " + listNames(kTrackTypeNames, "\"", ", "));
         b.output = c.base.output;
         b.output.points = getNames(t, "points", c.base.output.points, where);
         if (b.output.points.empty())
@@ -167,7 +140,8 @@ void CampaignReader::readTrains(const toml::table& root, Campaign& c) const {
         if (hslm && t.get("file")) fail(hslm, where + ": give either hslm or file, not both");
         if (!hslm && !t.get("file")) fail(&t, where + " needs hslm = \"all\" (or [\"A1\", ...]) or file = \"...\"");
         const bool solver_given = t.get("solver") != nullptr;
-        const SolverKind solver = getNamed(t, "solver", SolverKind::MovingLoad, kSolverNames, where);
+        const SolverKind solver = getNamed(t, "solver", SolverKind::MovingLoad, kSolverNames,
+                                            where + ".solver: expected one of " + listNames(kSolverNames, "\"", ", "));
         if (!hslm) {
             CampaignTrain train;
             train.file = findPath(t, "file", where);

@@ -7,6 +7,7 @@
 #include "io/input_error.h"
 #include "oma/ambient.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -37,6 +38,8 @@ void runAmbient(const Options& o) {
         if (b.findOutput(name).quantity != "displacement")
             throw InputError(o.bridge, 0, "--channels: '" + name + "' is a " + b.findOutput(name).quantity +
                                               ", not a displacement whose acceleration a sensor records");
+        if (std::find(a.channels.begin(), a.channels.end(), name) != a.channels.end())
+            throw InputError(o.bridge, 0, "--channels: '" + name + "' given twice");
         a.channels.push_back(name);
     }
     if (a.channels.empty()) throw InputError(o.bridge, 0, "--channels needs at least one output");

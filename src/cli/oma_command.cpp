@@ -38,6 +38,8 @@ std::vector<int> findReferenceChannels(const Records& rec, const Options& o) {
         const auto it = std::find(rec.channels.begin(), rec.channels.end(), name);
         if (it == rec.channels.end())
             throw InputError(o.records, 0, "--refs: no channel named '" + name + "' in the header");
+        if (std::find(refs.begin(), refs.end(), it - rec.channels.begin()) != refs.end())
+            throw InputError(o.records, 0, "--refs: '" + name + "' given twice");
         refs.push_back(it - rec.channels.begin());
     }
     if (refs.empty()) throw InputError(o.records, 0, "--refs needs at least one channel");

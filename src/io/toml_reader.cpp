@@ -48,6 +48,24 @@ int TomlReader::getInteger(const toml::table& t, const char* key, int fallback, 
     return t.get(key) ? requireInteger(t, key, where, lo, hi) : fallback;
 }
 
+std::vector<std::string> TomlReader::getNames(const toml::table& t, const char* key,
+                                             std::vector<std::string> fallback, const std::string& where) const {
+    const toml::node* n = t.get(key);
+    if (!n) return fallback;
+    const toml::array* a = n->as_array();
+    if (!a) fail(n, nameKey(where, key) + ": expected an array of names");
+    std::vector<std::string> out;
+    for (const toml::node& e : *a) {
+        if (!e.is_string()) fail(&e, nameKey(where, key) + ": expected names (strings)");
+        const std::string name = *e.value<std::string>();
+        // A name twice would write its columns twice and count its peaks twice.
+        if (std::find(out.begin(), out.end(), name) != out.end())
+            fail(&e, nameKey(where, key) + ": '" + name + "' given twice");
+        out.push_back(name);
+    }
+    return out;
+}
+
 double TomlReader::requireInRange(const toml::table& t, const char* key, const std::string& where, double lo,
                                   double hi, bool lo_allowed) const {
     const double v = require<double>(t, key, where);

@@ -2,6 +2,7 @@
 // line and the key: every reader of a TOML file goes through one of these.
 #pragma once
 
+#include "common/named_enum.h"
 #include "io/input_error.h"
 
 #include <toml++/toml.h>
@@ -45,6 +46,21 @@ public:
     // A number within its physical range: above lo (at lo too when lo_allowed) up to hi.
     double requireInRange(const toml::table& t, const char* key, const std::string& where, double lo, double hi,
                           bool lo_allowed = false) const;
+    // An array of distinct names (strings), or fallback when the key is absent.
+    std::vector<std::string> getNames(const toml::table& t, const char* key, std::vector<std::string> fallback,
+                                      const std::string& where) const;
+    // The value named by the string at `key`; a name the table lacks, or a
+    // value that is no string, fails with `message` (which lists the names).
+    template <class E, std::size_t N>
+    E getNamed(const toml::table& t, const char* key, E fallback, const NameTable<E, N>& names,
+               const std::string& message) const {
+        const toml::node* n = t.get(key);
+        if (!n) return fallback;
+        const std::optional<std::string> name = n->value<std::string>();
+        const std::optional<E> v = name ? findNamed(names, *name) : std::nullopt;
+        if (!v) fail(n, message);
+        return *v;
+    }
     // A number that must be > 0 (or >= 0 when zero_allowed).
     double requirePositive(const toml::table& t, const char* key, const std::string& where,
                            bool zero_allowed = false) const;

@@ -4,6 +4,7 @@
 #include "io/input_error.h"
 #include "io/input_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -25,6 +26,11 @@ Records readRecordsCsv(const std::string& path) {
     const bool has_time = header[0] == "time_s";
     r.channels.assign(header.begin() + (has_time ? 1 : 0), header.end());
     if (r.channels.empty()) throw InputError(path, line_no, "no channel columns");
+    for (size_t c = 0; c < r.channels.size(); ++c)
+        if (r.channels[c].empty() || r.channels[c] == "time_s" ||
+            std::find(r.channels.begin(), r.channels.begin() + c, r.channels[c]) != r.channels.begin() + c)
+            throw InputError(path, line_no, "channel " + std::to_string(c + 1) + " '" + r.channels[c] +
+                                                "': every channel needs a name of its own (and time_s comes first)");
     std::vector<double> values, times;
     for (std::string text; std::getline(in, text);) {
         ++line_no;
@@ -120,6 +126,8 @@ Records readRecordsUff58(const std::string& path) {
             throw InputError(path, head + 7, "channels differ in length");
         std::string name = trim(lines[head]);
         if (name.empty()) name = "channel" + std::to_string(channels.size() + 1);
+        if (std::find(r.channels.begin(), r.channels.end(), name) != r.channels.end())
+            throw InputError(path, head + 1, "channel '" + name + "' named twice: every channel needs a name of its own");
         r.channels.push_back(name);
         channels.push_back(values);
         i = k + 1;

@@ -19,31 +19,6 @@ struct ScenarioParser {
     const toml::table& root;
     Scenario& s;
 
-    std::vector<std::string> getStrings(const toml::table& t, const char* key, std::vector<std::string> fallback,
-                                        const std::string& where) const {
-        const toml::node* n = t.get(key);
-        if (!n) return fallback;
-        const toml::array* a = n->as_array();
-        if (!a) r.fail(n, where + "." + key + ": expected an array of names");
-        std::vector<std::string> out;
-        for (const toml::node& e : *a) {
-            if (!e.is_string()) r.fail(&e, where + "." + key + ": expected names (strings)");
-            out.push_back(*e.value<std::string>());
-        }
-        return out;
-    }
-    // The value named by the string at `key`; `message` lists the names,
-    // for a name the table lacks and for a value that is no string.
-    template <class E, std::size_t N>
-    E getNamed(const toml::table& t, const char* key, E fallback, const NameTable<E, N>& names,
-               const std::string& message) const {
-        const toml::node* n = t.get(key);
-        if (!n) return fallback;
-        const std::optional<std::string> name = n->value<std::string>();
-        const std::optional<E> v = name ? findNamed(names, *name) : std::nullopt;
-        if (!v) r.fail(n, message);
-        return *v;
-    }
     void checkStep(const toml::table& t, const char* key, const std::string& where, double step) const {
         if (step > 0.1) r.fail(t.get(key), where + " " + key + ": a step above 0.1 s cannot resolve the bridge's modes");
     }
@@ -110,7 +85,7 @@ struct ScenarioParser {
         if (!c) return;
         r.checkKeys(*c, {"law", "stiffness_N_m", "lateral_stiffness_N_m", "wheel_radius_m"}, "[contact]");
         ContactSettings& k = s.run.contact;
-        k.law = getNamed(*c, "law", k.law, kContactLawNames, "[contact] law: expected " + listNames(kContactLawNames));
+        k.law = r.getNamed(*c, "law", k.law, kContactLawNames, "[contact] law: expected " + listNames(kContactLawNames));
         if (k.law == ContactLaw::Linear) k.stiffness_N_m = r.requirePositive(*c, "stiffness_N_m", "[contact]");
         else if (c->get("stiffness_N_m"))
             r.fail(c->get("stiffness_N_m"), "[contact] stiffness_N_m is for law = \"linear\"; hertz computes it");
@@ -133,7 +108,7 @@ struct ScenarioParser {
         };
         const toml::node* n = root.get("solver");
         if (n && n->is_string()) {
-            s.solver = getNamed(root, "solver", s.solver, kSolverNames, solverMessage(n));
+            s.solver = r.getNamed(root, "solver", s.solver, kSolverNames, solverMessage(n));
             return;
         }
         if (n && !n->is_table()) r.fail(n, "solver: expected a name (\"staggered\") or a table [solver]");
@@ -141,9 +116,9 @@ struct ScenarioParser {
         if (!t) return;
         r.checkKeys(*t, {"name", "integrator", "accuracy", "max_step_s", "fixed_step_s", "quasi_static_above_hz"},
                     "[solver]");
-        s.solver = getNamed(*t, "name", s.solver, kSolverNames, solverMessage(t->get("name")));
+        s.solver = r.getNamed(*t, "name", s.solver, kSolverNames, solverMessage(t->get("name")));
         IntegratorSettings& i = s.run.integrator;
-        i.method = getNamed(*t, "integrator", i.method, kIntegratorNames,
+        i.method = r.getNamed(*t, "integrator", i.method, kIntegratorNames,
                             "[solver] integrator: expected " + listNames(kIntegratorNames, ""));
         if (t->get("accuracy")) {
             i.accuracy = r.requirePositive(*t, "accuracy", "[solver]");
@@ -191,7 +166,7 @@ struct ScenarioParser {
             r.fail(root.get("irregularity"), std::string("[irregularity]: give either spectrum (a random profile) or "
                                                          "profile (a measured CSV file), ") + (random ? "not both" : "one of them"));
         if (random) {
-            g.spectrum = getNamed(*t, "spectrum", TrackSpectrum::GermanLow, kTrackSpectrumNames,
+            g.spectrum = r.getNamed(*t, "spectrum", TrackSpectrum::GermanLow, kTrackSpectrumNames,
                                   "[irregularity] spectrum: expected " + listNames(kTrackSpectrumNames));
             if (t->get("band_m")) {
                 const std::vector<double> band = r.getNumbers(*t, "band_m", 2, "[irregularity]");
@@ -224,14 +199,14 @@ struct ScenarioParser {
         if (const toml::table* t = findTable("output")) {
             r.checkKeys(*t, {"rate_hz", "lowpass_hz", "points", "strains", "studs", "spectrum_point", "vertical_weighting"},
                         "[output]");
-            o.vertical_weighting = getNamed(*t, "vertical_weighting", o.vertical_weighting, kVerticalWeightingNames,
+            o.vertical_weighting = r.getNamed(*t, "vertical_weighting", o.vertical_weighting, kVerticalWeightingNames,
                                             "[output] vertical_weighting: expected " + listNames(kVerticalWeightingNames));
             if (t->get("rate_hz")) s.run.output_rate_hz = r.requirePositive(*t, "rate_hz", "[output]");
             o.lowpass_hz = r.get<double>(*t, "lowpass_hz", o.lowpass_hz, "[output]");
             if (o.lowpass_hz <= 0) r.fail(t->get("lowpass_hz"), "[output] lowpass_hz must be > 0");
-            o.points = getStrings(*t, "points", o.points, "[output]");
-            o.strains = getStrings(*t, "strains", o.strains, "[output]");
-            o.studs = getStrings(*t, "studs", o.studs, "[output]");
+            o.points = r.getNames(*t, "points", o.points, "[output]");
+            o.strains = r.getNames(*t, "strains", o.strains, "[output]");
+            o.studs = r.getNames(*t, "studs", o.studs, "[output]");
             if (o.points.empty()) r.fail(t->get("points"), "[output] points: name at least one sensor");
             o.spectrum_point = r.get<std::string>(*t, "spectrum_point", "", "[output]");
             if (!o.spectrum_point.empty() &&

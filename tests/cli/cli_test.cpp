@@ -249,7 +249,9 @@ TEST(Cli, BadRecordsExitTwoNamingTheLine) {
     for (const Case& c : {Case{"bad_ragged.csv", ":11: ragged row"},
                           Case{"bad_not_a_number.csv", ":21: column 3 ('B'): 'abc' is not a number"},
                           Case{"bad_nan.csv", ":31: column 2 ('A'): NaN"},
-                          Case{"bad_short.csv", "too few samples"}}) {
+                          Case{"bad_short.csv", "too few samples"},
+                          Case{"bad_channel_twice.csv", ":1: channel 3 'A': every channel needs a name of its own"},
+                          Case{"bad_time_constant.csv", "time_s must increase"}}) {
         const Result r = run("oma " + getTestData(std::string("oma/") + c.file) + " --refs A -o " +
                              getTestDir() + "/tb_bad");
         EXPECT_EQ(r.exit_code, 2) << c.file;
@@ -449,6 +451,7 @@ TEST(Cli, BadScenariosExitTwoNamingTheKey) {
         {"unknown_point", "[\"midspan\"]", "[\"quarter\"]", ":20: [output] points: the bridge"},
         {"strain_of_a_displacement", "strains = []", "strains = [\"midspan\"]",
          ":21: [output] strains: 'midspan' of"},
+        {"point_twice", "[\"midspan\"]", "[\"midspan\", \"midspan\"]", ":20: [output] points: 'midspan' given twice"},
         {"lowpass_above_nyquist", "strains = []", "strains = []\nlowpass_hz = 600", "half of [output] rate_hz"},
         {"unknown_solver_key", "[solver]", "[solver]\nintegrater = 1", "unknown key 'integrater' in [solver]"},
         {"damping_list_too_short", "", "damping_ratio = [0.02, 0.03]", ":1: damping_ratio: 2 ratios for modes = 10"},
