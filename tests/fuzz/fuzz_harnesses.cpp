@@ -77,9 +77,9 @@ const std::vector<HarnessRun>& getRuns() {
         {{"train", "vehicles", "fuzz.toml", {"vehicles/*.toml", "tests/testdata/*consist*.toml", "tests/testdata/coupling/*_train.toml"}},
          {"train-info", "{input}", "--json"}},
         // The moving-load solver: every key is read and checked, and the run is cheap.
-        {{"scenario", "bridge/sesia", "fuzz.toml", {"bridge/sesia/etr500y-288kmh*.toml", "bridge/sesia/viaduct-etr500y-288kmh.toml"}, 600},
+        {{"scenario", "bridge/sesia", "fuzz.toml", {"tests/fuzz/seeds/scenario/*.toml"}, 600},
          {"run", "{input}", "--solver", "moving-load", "-o", "{work}/run"}},
-        {{"bridge", "bridge/sesia", "fuzz.toml", {"bridge/sesia/s*.toml", "bridge/verification/*.toml", "tests/testdata/bridge/*.toml"}, 600},
+        {{"bridge", "bridge/sesia", "fuzz.toml", {"bridge/sesia/span2-beam.toml", "bridge/sesia/sesia.toml", "bridge/verification/*.toml", "tests/testdata/bridge/*.toml"}, 600},
          {"bridge-modes", "{input}", "--modes", "6", "--json"}},
         {{"modal_file", "bridge/sesia", "fuzz.json", {"tests/fuzz/seeds/modal_file/*.json"}},
          {"bridge-modes", "{input}", "--json"}},
@@ -88,7 +88,7 @@ const std::vector<HarnessRun>& getRuns() {
         {{"records_csv", "tests/testdata/oma", "fuzz.csv", {"tests/testdata/oma/*.csv"}}, {}, readRecordsAndRate},
         {{"records_uff58", "tests/testdata/oma", "fuzz.uff", {"tests/testdata/oma/*.uff"}}, {}, readRecordsAndRate},
         {{"profile", "bridge/sesia", "fuzz.csv", {"tests/fuzz/seeds/profile/*.csv"}}, {}, readProfile},
-        {{"campaign", "bridge/sesia", "fuzz.toml", {"bridge/sesia/campaign-*.toml", "tests/testdata/campaign/*.toml"}, 600},
+        {{"campaign", "tests/testdata/campaign", "fuzz.toml", {"tests/testdata/campaign/*.toml"}, 600},
          {}, planCampaign},
     };
     return runs;
