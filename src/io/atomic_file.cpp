@@ -23,7 +23,8 @@ namespace {
 // the stream then fails, and the writer learns why from `refused`.
 class FiniteNumbers : public std::num_put<char> {
 public:
-    explicit FiniteNumbers(double* refused) : std::num_put<char>(1), refused_(refused) {}
+    // The locale it is imbued with owns it (refs 0) and deletes it with the stream.
+    explicit FiniteNumbers(double* refused) : refused_(refused) {}
 
 protected:
     iter_type do_put(iter_type out, std::ios_base& str, char_type fill, double v) const override {
