@@ -50,8 +50,7 @@ void runAmbient(const Options& o) {
         throw InputError(o.bridge, 0, std::string("ambient: ") + e.what());
     }
 
-    if (std::filesystem::path(o.output).has_parent_path())
-        makeOutputDirectory(std::filesystem::path(o.output).parent_path().string());
+    makeParentDirectory(o.output);
     writeFileAtomically(o.output, "the records", [&](std::ostream& out) {
         out << "time_s";
         for (const std::string& c : a.channels) out << "," << c;

@@ -92,10 +92,8 @@ void run(const Options& o) {
         throw CommandFailed{kExitBadInput};
     }
     // Two files, both or neither: the target spectrum first, removed if the profile then fails.
-    for (const std::string& path : {o.output, o.target_psd}) {
-        const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-        if (!path.empty() && !parent.empty()) makeOutputDirectory(parent.string());
-    }
+    for (const std::string& path : {o.output, o.target_psd})
+        if (!path.empty()) makeParentDirectory(path);
     if (!o.target_psd.empty()) writeTargetPsd(o.target_psd, *spectrum, lo, hi);
     try {
         writeFileAtomically(o.output, "the irregularity profile", [&](std::ostream& f) { writeProfileCsv(f, samples); });

@@ -95,6 +95,11 @@ void writeJsonAtomically(const std::string& path, const std::string& what, const
     writeFileAtomically(path, what, [&](std::ostream& out) { out << j.dump(indent) << "\n"; });
 }
 
+void makeParentDirectory(const std::string& path) {
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) makeOutputDirectory(parent.string());
+}
+
 void makeOutputDirectory(const std::string& dir) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);

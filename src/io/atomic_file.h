@@ -25,5 +25,7 @@ void writeJsonAtomically(const std::string& path, const std::string& what, const
 
 // DIR and its parents, or OutputError with the system's reason.
 void makeOutputDirectory(const std::string& dir);
+// The directory a single-file output goes into (nothing for a bare file name).
+void makeParentDirectory(const std::string& path);
 
 }  // namespace tb
