@@ -4,9 +4,8 @@
 #ifdef TRAINBRIDGE_MPI
 #include "campaign/campaign_mpi.h"
 #endif
+#include "cli/command_line.h"
 #include "cli/option_checks.h"
-#include "io/input_error.h"
-#include "io/output_error.h"
 #include "io/output_set.h"
 #include "output/campaign_outputs.h"
 
@@ -116,17 +115,14 @@ int runAgreedStep(const MpiSession& mpi, const Step& step) {
     std::string why;
     try {
         step();
-    } catch (const InputError& e) {
-        status = kExitBadInput, why = std::string("error: ") + e.what();
-    } catch (const OutputError& e) {
-        status = kExitOutputFailed, why = std::string("error: cannot write ") + e.what();
-    } catch (const std::exception& e) {
-        status = kExitInternalError, why = std::string("internal error: ") + e.what();
+    } catch (...) {
+        const Outcome o = classifyCurrentException();
+        status = o.exit_code, why = o.message;
     }
     const int agreed = agreeOnStatus(status);
     const int first = broadcastStatus(status);
-    if (status && mpi.getRank() == 0) std::cerr << why << "\n";
-    if (status && mpi.getRank() > 0 && first == 0) std::cerr << "rank " << mpi.getRank() << ": " << why << "\n";
+    if (!why.empty() && mpi.getRank() == 0) std::cerr << why << "\n";
+    if (!why.empty() && mpi.getRank() > 0 && first == 0) std::cerr << "rank " << mpi.getRank() << ": " << why << "\n";
     return agreed;
 }
 

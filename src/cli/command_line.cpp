@@ -11,29 +11,34 @@
 
 namespace tb::cli {
 
-int runGuarded(const std::function<void()>& work) {
+Outcome classifyCurrentException() {
     // A command that has already said what went wrong throws CommandFailed with its code.
     try {
-        work();
+        throw;
     } catch (const CommandFailed& e) {
-        return e.exit_code;
+        return {e.exit_code, ""};
     } catch (const InputError& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        return kExitBadInput;
+        return {kExitBadInput, std::string("error: ") + e.what()};
     } catch (const ResultError& e) {
-        std::cerr << "error: " << e.what() << "; nothing written\n";
-        return kExitDiverged;
+        return {kExitDiverged, std::string("error: ") + e.what() + "; nothing written"};
     } catch (const OutputError& e) {
-        std::cerr << "error: cannot write " << e.what() << "\n";
-        return kExitOutputFailed;
+        return {kExitOutputFailed, std::string("error: cannot write ") + e.what()};
     } catch (const std::bad_alloc&) {
-        std::cerr << "internal error: out of memory (an input's size that no check caught: "
-                     "please report the command and its input files)\n";
-        return kExitInternalError;
+        return {kExitInternalError, "internal error: out of memory (an input's size that no check "
+                                    "caught: please report the command and its input files)"};
     } catch (const std::exception& e) {
-        std::cerr << "internal error: " << e.what()
-                  << " (a bug: please report the command and its input files)\n";
-        return kExitInternalError;
+        return {kExitInternalError, std::string("internal error: ") + e.what() +
+                                        " (a bug: please report the command and its input files)"};
+    }
+}
+
+int runGuarded(const std::function<void()>& work) {
+    try {
+        work();
+    } catch (...) {
+        const Outcome o = classifyCurrentException();
+        if (!o.message.empty()) std::cerr << o.message << "\n";
+        return o.exit_code;
     }
     return kExitOk;
 }

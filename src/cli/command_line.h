@@ -9,9 +9,19 @@
 
 namespace tb::cli {
 
-// Runs work and maps how it ended to an exit code, printing the message:
-// the one place where failures are converted (the fuzz harnesses that call
-// the library directly go through it too).
+// How a command ended: its exit code and the message to print (empty when
+// the command has said it already).
+struct Outcome {
+    int exit_code;
+    std::string message;
+};
+
+// The exception in flight, as an outcome: the one place where failures are
+// converted. Call only inside a catch block.
+Outcome classifyCurrentException();
+
+// Runs work and maps how it ended to an exit code, printing the message (the
+// fuzz harnesses that call the library directly go through it too).
 int runGuarded(const std::function<void()>& work);
 
 int runCommandLine(int argc, const char* const* argv);
