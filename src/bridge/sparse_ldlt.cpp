@@ -3,6 +3,7 @@
 #include <cholmod.h>
 
 #include <algorithm>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +14,18 @@ struct SparseLdlt::Impl {
     cholmod_factor* factor = nullptr;
     int n = 0;
 };
+
+namespace {
+
+// CHOLMOD's own failure, as the exception the callers expect: memory it could
+// not have is an allocation failure like any other (exit 1, with the input's
+// size to blame); anything else is a misuse of the library.
+[[noreturn]] void throwCholmodFailure(const cholmod_common& c, const char* what) {
+    if (c.status == CHOLMOD_OUT_OF_MEMORY || c.status == CHOLMOD_TOO_LARGE) throw std::bad_alloc();
+    throw std::logic_error(std::string("CHOLMOD ") + what + " failed (status " + std::to_string(c.status) + ")");
+}
+
+}  // namespace
 
 SparseLdlt::SparseLdlt() : impl_(new Impl) {
     cholmod_start(&impl_->common);
@@ -46,9 +59,9 @@ bool SparseLdlt::factorize(const Eigen::SparseMatrix<double>& A) {
     if (impl_->factor) cholmod_free_factor(&impl_->factor, c);
     impl_->factor = cholmod_analyze(&view, c);  // fill-reducing ordering
     impl_->n = A.rows();
-    if (!impl_->factor) throw std::runtime_error("CHOLMOD could not analyse the matrix");
+    if (!impl_->factor) throwCholmodFailure(*c, "analysis");
     cholmod_factorize(&view, impl_->factor, c);
-    if (c->status < CHOLMOD_OK) throw std::runtime_error("CHOLMOD factorisation failed");
+    if (c->status < CHOLMOD_OK) throwCholmodFailure(*c, "factorisation");
     return impl_->factor->minor == impl_->factor->n;
 }
 
@@ -66,7 +79,7 @@ void SparseLdlt::solve(const double* b, double* x) const {
     cholmod_dense* sol = cholmod_solve(CHOLMOD_A, impl_->factor, &rhs, c);
     if (!sol || c->status < CHOLMOD_OK) {
         if (sol) cholmod_free_dense(&sol, c);
-        throw std::runtime_error("CHOLMOD solve failed (status " + std::to_string(c->status) + ")");
+        throwCholmodFailure(*c, "solve");
     }
     const double* s = static_cast<const double*>(sol->x);
     std::copy(s, s + impl_->n, x);
