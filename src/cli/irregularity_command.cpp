@@ -6,19 +6,16 @@
 #include "cli/option_checks.h"
 #include "common/units.h"
 #include "io/atomic_file.h"
-#include "io/input_error.h"
-#include "io/output_error.h"
 #include "scenario/scenario_track.h"
 #include "track/irregularity_profile.h"
 #include "track/profile_generator.h"
 #include "track/track_spectrum.h"
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 namespace tb::cli {
 namespace {
@@ -50,23 +47,21 @@ std::pair<double, double> parseBand(const std::string& text) {
     return {lo, hi};
 }
 
-void writeTargetPsd(const std::string& path, TrackSpectrum spectrum, double min_wavelength_m, double max_wavelength_m) {
-    writeFileAtomically(path, "the target spectrum", [&](std::ostream& f) {
-        f << "wavenumber_rad_m";
+void writeTargetPsd(std::ostream& f, TrackSpectrum spectrum, double min_wavelength_m, double max_wavelength_m) {
+    f << "wavenumber_rad_m";
+    for (const NamedValue<IrregularityKind>& k : kIrregularityKindNames)
+        if (hasIrregularityKind(spectrum, k.value)) f << "," << k.name << "_psd_m2_per_rad_m";
+    f << "\n" << std::setprecision(9);
+    // Log-spaced over the band, 50 points a decade.
+    const double lo = kTwoPi / max_wavelength_m, hi = kTwoPi / min_wavelength_m;
+    const int n = static_cast<int>(std::ceil(50 * std::log10(hi / lo))) + 1;
+    for (int i = 0; i < n; ++i) {
+        const double omega = lo * std::pow(hi / lo, double(i) / (n - 1));
+        f << omega;
         for (const NamedValue<IrregularityKind>& k : kIrregularityKindNames)
-            if (hasIrregularityKind(spectrum, k.value)) f << "," << k.name << "_psd_m2_per_rad_m";
-        f << "\n" << std::setprecision(9);
-        // Log-spaced over the band, 50 points a decade.
-        const double lo = kTwoPi / max_wavelength_m, hi = kTwoPi / min_wavelength_m;
-        const int n = static_cast<int>(std::ceil(50 * std::log10(hi / lo))) + 1;
-        for (int i = 0; i < n; ++i) {
-            const double omega = lo * std::pow(hi / lo, double(i) / (n - 1));
-            f << omega;
-            for (const NamedValue<IrregularityKind>& k : kIrregularityKindNames)
-                if (hasIrregularityKind(spectrum, k.value)) f << "," << calcIrregularityPsd(spectrum, k.value, omega);
-            f << "\n";
-        }
-    });
+            if (hasIrregularityKind(spectrum, k.value)) f << "," << calcIrregularityPsd(spectrum, k.value, omega);
+        f << "\n";
+    }
 }
 
 void run(const Options& o) {
@@ -91,16 +86,13 @@ void run(const Options& o) {
         std::cerr << "error: " << e.what() << "\n";
         throw CommandFailed{kExitBadInput};
     }
-    // Two files, both or neither: the target spectrum first, removed if the profile then fails.
-    for (const std::string& path : {o.output, o.target_psd})
-        if (!path.empty()) makeParentDirectory(path);
-    if (!o.target_psd.empty()) writeTargetPsd(o.target_psd, *spectrum, lo, hi);
-    try {
-        writeFileAtomically(o.output, "the irregularity profile", [&](std::ostream& f) { writeProfileCsv(f, samples); });
-    } catch (const OutputError&) {
-        if (!o.target_psd.empty()) std::remove(o.target_psd.c_str());
-        throw;
-    }
+    std::vector<OutputFile> files{
+        {o.output, "the irregularity profile", [&](std::ostream& f) { writeProfileCsv(f, samples); }}};
+    if (!o.target_psd.empty())
+        files.push_back({o.target_psd, "the target spectrum",
+                         [&](std::ostream& f) { writeTargetPsd(f, *spectrum, lo, hi); }});
+    for (const OutputFile& f : files) makeParentDirectory(f.path);
+    writeFilesAtomically(files);
     IrregularitySettings described;
     described.spectrum = *spectrum;
     described.min_wavelength_m = lo;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace tb {
 
@@ -17,6 +18,18 @@ namespace tb {
 // output holds nan or inf.
 void writeFileAtomically(const std::string& path, const std::string& what,
                          const std::function<void(std::ostream&)>& write);
+
+// One of the files of writeFilesAtomically.
+struct OutputFile {
+    std::string path;
+    std::string what;
+    std::function<void(std::ostream&)> write;
+};
+
+// Several files, both or neither: every temporary is complete before the
+// first rename (only a rename failing midway, which a full disk does not
+// cause, leaves the earlier files renamed).
+void writeFilesAtomically(const std::vector<OutputFile>& files);
 
 // The same for a JSON document, which would write a non-finite number as
 // null: ResultError naming the first, by its JSON pointer.

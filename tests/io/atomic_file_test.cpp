@@ -1,5 +1,6 @@
-// writeFileAtomically and writeJsonAtomically (io/atomic_file.h): a file is
-// written whole or not at all, and never holds a number that is not finite.
+// writeFileAtomically, writeFilesAtomically and writeJsonAtomically
+// (io/atomic_file.h): a file, or a set of files, is written whole or not at
+// all, and never holds a number that is not finite.
 #include "common/result_error.h"
 #include "io/atomic_file.h"
 #include "io/output_error.h"
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
 
 namespace tb {
 namespace {
@@ -75,6 +77,40 @@ TEST_F(AtomicFileTest, AFileWhereADirectoryIsWantedIsAnOutputErrorWithTheSystems
         EXPECT_NE(std::string(e.what()).find("Not a directory"), std::string::npos) << e.what();
     }
     EXPECT_THROW(makeOutputDirectory((dir_ / "file").string()), OutputError);
+}
+
+TEST_F(AtomicFileTest, AWriterThatThrowsLeavesNoTemporary) {
+    const std::string path = (dir_ / "summary.json").string();
+    EXPECT_THROW(writeFileAtomically(path, "the run summary",
+                                     [](std::ostream& f) {
+                                         f << "{";
+                                         throw std::runtime_error("the writer's own failure");
+                                     }),
+                 std::runtime_error);
+    expectOnly(0);
+}
+
+// The earlier pair stays as it was when the second of a new pair fails: not
+// the new first file beside the old second one, and no temporaries.
+TEST_F(AtomicFileTest, SeveralFilesAreWrittenAllOrNone) {
+    const std::string a = (dir_ / "profile.csv").string(), b = (dir_ / "psd.csv").string();
+    auto read = [](const std::string& path) {
+        std::ifstream in(path);
+        return std::string((std::istreambuf_iterator<char>(in)), {});
+    };
+    writeFilesAtomically({{a, "the profile", [](std::ostream& f) { f << "old a\n"; }},
+                          {b, "the spectrum", [](std::ostream& f) { f << "old b\n"; }}});
+    EXPECT_THROW(writeFilesAtomically({{a, "the profile", [](std::ostream& f) { f << "new a\n"; }},
+                                       {b, "the spectrum", [](std::ostream& f) { f << std::nan(""); }}}),
+                 ResultError);
+    EXPECT_EQ(read(a), "old a\n");
+    EXPECT_EQ(read(b), "old b\n");
+    expectOnly(2);
+    writeFilesAtomically({{a, "the profile", [](std::ostream& f) { f << "new a\n"; }},
+                          {b, "the spectrum", [](std::ostream& f) { f << "new b\n"; }}});
+    EXPECT_EQ(read(a), "new a\n");
+    EXPECT_EQ(read(b), "new b\n");
+    expectOnly(2);
 }
 
 }  // namespace
