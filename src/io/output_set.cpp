@@ -77,10 +77,14 @@ OutputSet::OutputSet(std::string dir) : dir_(std::move(dir)) {
     fs::create_directories(dir_, ec);
     if (ec) fail(dir_, ec);
     const fs::path sets = fs::path(dir_) / kSetsFolder;
-    fs::create_directories(sets, ec);
-    if (ec) fail(sets, ec);
     set_dir_ = (sets / makeSetName()).string();
-    if (!fs::create_directory(set_dir_, ec) || ec) fail(set_dir_, ec);
+    // Another process dropping its set removes an empty .trainbridge: made again.
+    for (int attempt = 0;; ++attempt) {
+        fs::create_directories(sets, ec);
+        if (ec) fail(sets, ec);
+        if (fs::create_directory(set_dir_, ec) && !ec) break;
+        if (ec != std::errc::no_such_file_or_directory || attempt == 2) fail(set_dir_, ec);
+    }
     sigemptyset(&held_);
     for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&held_, s);
     pthread_sigmask(SIG_BLOCK, &held_, &previous_mask_);
@@ -128,8 +132,10 @@ void OutputSet::commit() {
         // A directory cannot be linked twice: it moves, and its name is
         // absent until the link replaces it.
         const bool moved = fs::is_directory(st);
+        // A name `previous` already has stays as it is there (a directory
+        // renamed onto a full one gives ENOTEMPTY).
         if ((moved ? std::rename(at.c_str(), (previous / name).c_str()) : ::link(at.c_str(), (previous / name).c_str())) != 0 &&
-            errno != EEXIST)
+            errno != EEXIST && errno != ENOTEMPTY)
             failErrno(previous / name);
         if (moved) fs::remove_all(at, ec);  // when `previous` already had the name
         replaceByLink(at, through);

@@ -13,9 +13,12 @@
 //
 // Signals that end the process (INT, TERM, HUP, QUIT) are held from the
 // moment the set is opened until it is committed or dropped, then delivered:
-// a run stopped while writing ends with one set or the other. SIGKILL cannot
-// be held: it leaves its unfinished set in .trainbridge/, removed by the
-// next commit into DIR.
+// a run stopped while writing ends with one set or the other. They are held
+// in the calling thread, which is the whole process when the commands write
+// (the campaign joins its workers first); a library's own threads, such as
+// Open MPI's under `mpirun`, could still take one. SIGKILL cannot be held: it
+// leaves its unfinished set in .trainbridge/, removed by the next commit
+// into DIR.
 #pragma once
 
 #include <signal.h>
