@@ -15,7 +15,6 @@
 
 #include <filesystem>
 #include <iostream>
-#include <iterator>
 
 namespace tb {
 

@@ -7,9 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <fstream>
 #include <numeric>
-#include <sstream>
 #include <stdexcept>
 
 namespace tb {
@@ -31,7 +29,7 @@ nlohmann::json toJson(const Eigen::MatrixXd& A) {  // one array per row
 class ModalFileReader {
 public:
     explicit ModalFileReader(std::string path) : path_(std::move(path)) {}
-    ModalBridge read(std::istream& in);
+    ModalBridge read(const std::string& text);
 
 private:
     ModalBridge readDocument(const nlohmann::json& j);
@@ -61,10 +59,10 @@ private:
     std::string path_;
 };
 
-ModalBridge ModalFileReader::read(std::istream& in) {
+ModalBridge ModalFileReader::read(const std::string& text) {
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(in);  // the whole file: nothing may follow the document
+        j = nlohmann::json::parse(text);  // the whole file: nothing may follow the document
     } catch (const nlohmann::json::exception& e) {
         fail(std::string("not valid JSON: ") + e.what());
     }
@@ -263,13 +261,11 @@ void writeModalFile(const ModalBridge& b, const std::string& path) {
 }
 
 ModalBridge readModalFile(const std::string& path) {
-    std::istringstream in(readInputText(path, "the modal file"));
-    return ModalFileReader(path).read(in);
+    return ModalFileReader(path).read(readInputText(path, "the modal file"));
 }
 
 ModalBridge parseModalText(const std::string& text, const std::string& source) {
-    std::istringstream in(text);
-    return ModalFileReader(source).read(in);
+    return ModalFileReader(source).read(text);
 }
 
 }  // namespace tb

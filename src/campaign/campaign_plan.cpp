@@ -13,8 +13,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 namespace tb {
 namespace {
@@ -22,8 +20,6 @@ namespace {
 // The record format of a stored case: part of every key, so that a new
 // format recomputes rather than misreads.
 constexpr int kCaseFormat = 1;
-
-std::string readText(const std::string& path) { return readInputText(path, "the file"); }
 
 // The base scenario as one bridge's cases use it: errors name the campaign's lines.
 Scenario makeBridgeScenario(const Campaign& c, const CampaignBridge& b) {
@@ -110,8 +106,8 @@ CampaignPlan planCampaign(Campaign c, const std::vector<std::string>& bridge_tex
         for (const PlannedTrain& other : plan.trains)
             if (other.name == t.name)
                 throw InputError(c.file, ct.line, "a second train named '" + t.name + "' (give each a name)");
-        std::string inputs = readText(ct.file);
-        for (const VehicleType& type : t.train.types) inputs += readText(type.file);
+        std::string inputs = readInputText(ct.file, "the train");
+        for (const VehicleType& type : t.train.types) inputs += readInputText(type.file, "the vehicle");
         t.inputs_hash = hashText(inputs);
         plan.trains.push_back(std::move(t));
     }
@@ -125,7 +121,7 @@ CampaignPlan planCampaign(Campaign c, const std::vector<std::string>& bridge_tex
 
     // A measured profile's samples, and the fastest speed the profiles and the approach are made for.
     const std::string settings_hash =
-        hashText(c.base.text + (c.base.irregularity.profile_file.empty() ? "" : readText(c.base.irregularity.profile_file)));
+        hashText(c.base.text + (c.base.irregularity.profile_file.empty() ? "" : readInputText(c.base.irregularity.profile_file, "the irregularity profile")));
     const bool irregular = c.base.irregularity.isOn();
     for (size_t b = 0; b < c.bridges.size(); ++b) {
         const std::string modes_hash = hashText(bridge_texts[b]);

@@ -1,19 +1,12 @@
 #include "campaign/case_store.h"
 
 #include "io/atomic_file.h"
-#include "io/output_error.h"
 
-#include <filesystem>
 #include <fstream>
 
 namespace tb {
 
-CaseStore::CaseStore(std::string dir) : dir_(std::move(dir) + "/cases") {
-    std::error_code ec;
-    std::filesystem::create_directories(dir_, ec);
-    if (ec || !std::filesystem::is_directory(dir_))
-        throw OutputError(dir_, "cannot create the campaign's case directory: " + ec.message());
-}
+CaseStore::CaseStore(std::string dir) : dir_(std::move(dir) + "/cases") { makeOutputDirectory(dir_); }
 
 std::optional<nlohmann::json> CaseStore::find(const CampaignCase& c) const {
     std::ifstream in(getPath(c));

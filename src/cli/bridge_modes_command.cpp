@@ -132,7 +132,7 @@ void runBridgeModes(const Options& o) {
             const Eigen::SparseMatrix<double> lower = A->triangularView<Eigen::Lower>();
             const std::string path = out.getDir() + "/" + name + ".mtx";
             if (!Eigen::saveMarket(lower, path, Eigen::Symmetric))
-                throw OutputError(o.export_dir + "/" + name + ".mtx", "cannot write the matrix file (--export-matrices)");
+                throw OutputError(o.export_dir + "/" + name + ".mtx", "the matrix file of --export-matrices");
         }
         out.commit();
     }

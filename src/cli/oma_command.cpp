@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -81,10 +80,6 @@ std::vector<ModelMatch> matchModel(const Options& o, const Records& rec,
     return findModelMatches(modes, bridge.frequency_hz, getModelShapesAt(bridge, rec.channels));
 }
 
-void writeJson(const nlohmann::json& j, const std::string& path) {
-    writeJsonAtomically(path, "the results", j, 1);
-}
-
 void writeModes(const Options& o, const Records& rec, double fs,
                 const std::vector<IdentifiedMode>& modes, const std::vector<ModelMatch>& matches,
                 const ModalBridge& bridge, const std::string& dir) {
@@ -110,7 +105,7 @@ void writeModes(const Options& o, const Records& rec, double fs,
                              {"mac", best.mac}};
         j["modes"].push_back(mode);
     }
-    writeJson(j, dir + "/modes.json");
+    writeJsonAtomically(dir + "/modes.json", "the identified modes", j, 1);
 }
 
 void writeStabilisation(double fs, const SsiResult& result, const StabilityCriteria& c,
@@ -122,7 +117,7 @@ void writeStabilisation(double fs, const SsiResult& result, const StabilityCrite
                                {"frequency_hz", p.pole.frequency_hz},
                                {"damping_ratio", p.pole.damping_ratio},
                                {"stable", p.stable}});
-    writeJson({{"fs_hz", fs}, {"poles", diagram}}, dir + "/stabilisation.json");
+    writeJsonAtomically(dir + "/stabilisation.json", "the stabilisation diagram", {{"fs_hz", fs}, {"poles", diagram}}, 1);
 }
 
 void printModes(const Options& o, const Records& rec, long samples, double fs, const SsiOptions& s,

@@ -4,7 +4,6 @@
 #include "output/run_outputs.h"
 #include "signal/spectrum.h"
 
-#include <filesystem>
 #include <iomanip>
 #include <stdexcept>
 

@@ -7,7 +7,6 @@
 #include "signal/third_octave.h"
 #include "track/irregularity_profile.h"
 
-#include <filesystem>
 #include <iomanip>
 
 namespace tb {

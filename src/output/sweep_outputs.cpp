@@ -4,7 +4,6 @@
 #include "io/atomic_file.h"
 #include "vehicle/floor_points.h"
 
-#include <filesystem>
 #include <iomanip>
 
 namespace tb {

@@ -8,8 +8,9 @@
 #include <sys/mman.h>
 
 #include <cstdint>
-#include <sstream>
 #endif
+
+#include <sstream>
 
 namespace tb {
 namespace {

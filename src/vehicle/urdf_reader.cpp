@@ -12,7 +12,6 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <fstream>
 #include <iterator>
 #include <map>
 #include <sstream>
