@@ -70,7 +70,8 @@ void run(const Options& o) {
         std::cerr << "error: --spectrum '" << o.spectrum << "': expected " << listNames(kTrackSpectrumNames) << "\n";
         throw CommandFailed{kExitBadInput};
     }
-    const auto [lo, hi] = parseBand(o.band);
+    const std::pair<double, double> band = parseBand(o.band);
+    const double lo = band.first, hi = band.second;  // plain names: the writer lambda captures them
     ProfileRequest request;
     request.spectrum = *spectrum;
     request.min_wavelength_m = lo;
