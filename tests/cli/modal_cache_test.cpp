@@ -2,10 +2,10 @@
 // runs starting at once on a cold cache both succeed with the same modes and
 // leave one whole entry; a truncated entry is solved again, not a failure.
 #include "cli/command_runner.h"
+#include "test_paths.h"
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <array>
 #include <filesystem>
@@ -32,9 +32,7 @@ std::vector<fs::path> listCache(const fs::path& cache) {
 class ModalCache : public ::testing::Test {
 protected:
     void SetUp() override {
-        root_ = fs::temp_directory_path() / ("tb-cache-" + std::to_string(::getpid()));
-        fs::remove_all(root_);
-        fs::create_directories(root_);
+        root_ = test::getTestDir();
         cache_ = root_ / "cache";
         const fs::path source = TRAINBRIDGE_SOURCE_DIR;
         scenario_ = (root_ / "scenario.toml").string();

@@ -4,10 +4,10 @@
 // write_faults.cpp), and the directory must then show the earlier set or the
 // new one, file for file, never a mixture and never a temporary file.
 #include "cli/command_runner.h"
+#include "test_paths.h"
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -71,9 +71,7 @@ std::vector<std::string> findTemporaries(const fs::path& dir, bool hidden_too) {
 class OutputInterruption : public ::testing::Test {
 protected:
     void SetUp() override {
-        root_ = fs::temp_directory_path() / ("tb-interrupt-" + std::to_string(::getpid()));
-        fs::remove_all(root_);
-        fs::create_directories(root_);
+        root_ = test::getTestDir();
         const fs::path data = fs::path(TRAINBRIDGE_SOURCE_DIR) / "tests/testdata/coupling";
         std::ifstream in(data / "quarter_car_scenario.toml");
         std::string text((std::istreambuf_iterator<char>(in)), {});

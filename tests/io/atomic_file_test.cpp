@@ -4,10 +4,10 @@
 #include "common/result_error.h"
 #include "io/atomic_file.h"
 #include "io/output_error.h"
+#include "test_paths.h"
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -22,10 +22,7 @@ namespace fs = std::filesystem;
 class AtomicFileTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("tb-atomic-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = test::getTestDir();
     }
     void TearDown() override { fs::remove_all(dir_); }
     // Nothing but `expected` in the directory: no temporary file left.

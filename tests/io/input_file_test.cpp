@@ -2,10 +2,10 @@
 // file and what is wrong with it.
 #include "io/input_error.h"
 #include "io/input_file.h"
+#include "test_paths.h"
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -26,7 +26,7 @@ std::string messageOf(const std::string& path) {
 }
 
 TEST(InputFile, AMissingFileAndADirectoryAreNamedWithWhatIsWrong) {
-    const fs::path dir = fs::temp_directory_path() / ("tb-input-" + std::to_string(::getpid()));
+    const fs::path dir = test::getTestDir();
     fs::create_directories(dir / "car.urdf");
     EXPECT_EQ(messageOf((dir / "car.urdf").string()),
               (dir / "car.urdf").string() + ": cannot open the vehicle file: a directory, not a file");
@@ -38,8 +38,7 @@ TEST(InputFile, AMissingFileAndADirectoryAreNamedWithWhatIsWrong) {
 }
 
 TEST(InputFile, TextThatIsNotUtf8OrHoldsANulIsRefusedWithItsLine) {
-    const fs::path dir = fs::temp_directory_path() / ("tb-input-utf8-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const fs::path dir = test::getTestDir();
     const std::string path = (dir / "car.urdf").string();
     auto lineOf = [&](const std::string& text) {
         std::ofstream(path, std::ios::binary) << text;

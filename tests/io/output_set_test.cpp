@@ -2,10 +2,10 @@
 // not committed leaves the previous one, and what is no set's is left alone.
 #include "io/output_error.h"
 #include "io/output_set.h"
+#include "test_paths.h"
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <csignal>
 #include <filesystem>
@@ -20,11 +20,7 @@ namespace fs = std::filesystem;
 class OutputSetTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        root_ = fs::temp_directory_path() /
-                ("tb-output-set-" + std::to_string(::getpid()) + "-" +
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(root_);
-        fs::create_directories(root_);
+        root_ = test::getTestDir();
         dir_ = (root_ / "out").string();
     }
     void TearDown() override { fs::remove_all(root_); }
