@@ -45,6 +45,22 @@ if(TRAINBRIDGE_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
+# The Python module (pybind11): on when pybind11 is found. It is built for
+# Debian's interpreter, whose numpy, pytest and VTK are the packages
+# tools/setup installs; another python3 on PATH (pyenv, a venv) lacks them.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+option(TRAINBRIDGE_PYTHON "Build the Python module (pybind11)" ${pybind11_FOUND})
+if(TRAINBRIDGE_PYTHON)
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  # The static libraries become part of a shared module.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_library(trainbridge_warnings INTERFACE)
 target_compile_options(trainbridge_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual

@@ -77,6 +77,10 @@ add_library(trainbridge_core STATIC
   output/compare_outputs.cpp
   output/sweep_outputs.cpp
   output/campaign_outputs.cpp
+  output/mode_summaries.cpp
+  output/vtk_files.cpp
+  output/mode_shape_files.cpp
+  output/run_vtk_files.cpp
   campaign/en1991_dynamics.cpp
   campaign/campaign_reader.cpp
   campaign/campaign_plan.cpp
@@ -129,3 +133,16 @@ target_link_libraries(trainbridge_cli PUBLIC trainbridge_core CLI11::CLI11
 add_executable(trainbridge cli/main.cpp)
 target_link_libraries(trainbridge PRIVATE trainbridge_cli)
 set_target_properties(trainbridge PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The Python module, build/python/trainbridge*.so (docs/python.md).
+if(TRAINBRIDGE_PYTHON)
+  pybind11_add_module(trainbridge_python NO_EXTRAS
+    python/module.cpp
+    python/python_errors.cpp
+    python/python_values.cpp
+    python/scenario_source.cpp
+  )
+  target_link_libraries(trainbridge_python PRIVATE trainbridge_cli)
+  set_target_properties(trainbridge_python PROPERTIES OUTPUT_NAME trainbridge
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+endif()

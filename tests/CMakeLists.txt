@@ -111,3 +111,20 @@ trainbridge_test(campaign_tests
   SLOW Campaign.AVehicleTrainRunsWithItsSolverAndReportsItsCarBodies)
 trainbridge_test(io_tests io/output_set_test.cpp io/atomic_file_test.cpp io/input_file_test.cpp)
 add_subdirectory(fuzz)
+
+# The Python module's tests (pytest), one test per file, each checking the
+# module against the command line on the same input; those of a second or
+# more (measured) are slow.
+if(TRAINBRIDGE_PYTHON)
+  foreach(area scenario run modes threads vtk)
+    add_test(NAME python.${area} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${area}.py)
+    set(label slow)
+    if(area STREQUAL "modes")
+      set(label fast)
+    endif()
+    set_tests_properties(python.${area} PROPERTIES LABELS ${label} ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRAINBRIDGE_BINARY=$<TARGET_FILE:trainbridge>;TRAINBRIDGE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+  add_dependencies(trainbridge_python trainbridge)
+endif()

@@ -3,7 +3,6 @@
 #include "bridge/analytic_bridge.h"
 #include "bridge/bridge_file.h"
 #include "bridge/modal_table.h"
-#include "bridge/viaduct_modal_bridge.h"
 #include "bridge/viaduct_model.h"
 #include "bridge/viaduct_modes.h"
 #include "common/hash.h"
@@ -50,11 +49,7 @@ ModalBridge loadModalBridge(const std::string& path, const ModeRequest& request,
         }
     }
 
-    ViaductModes m = solveViaductModes(readViaductModel(path), request);
-    std::vector<std::string> descriptions;
-    for (const ViaductModeShape& s : m.shapes) descriptions.push_back(s.description);
-    ModalBridge b = makeViaductModalBridge(m.model, m.system, m.solution, descriptions,
-                                           kDefaultDampingRatio);
+    ModalBridge b = makeModalBridge(solveViaductModes(readViaductModel(path), request), kDefaultDampingRatio);
     // The cache saves time and nothing else: a run whose cache cannot be written goes on.
     try {
         makeOutputDirectory(cache_dir);

@@ -8,6 +8,12 @@
 
 namespace tb {
 
+// The largest request any input may make: more modes than any model here
+// has, and frequencies beyond any structural mode's (modal files are held to
+// the same).
+inline constexpr int kMaxModeCount = 100000;
+inline constexpr double kMaxModeFrequency_hz = 1e5;
+
 struct ModeRequest {
     int count = 0;        // the first `count` modes, or
     double fmax_hz = 0;   // every mode up to fmax_hz (when count == 0)

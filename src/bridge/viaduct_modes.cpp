@@ -1,5 +1,6 @@
 #include "bridge/viaduct_modes.h"
 
+#include "bridge/viaduct_modal_bridge.h"
 #include "io/input_error.h"
 
 #include <string>
@@ -23,6 +24,12 @@ ViaductModes solveViaductModes(ViaductModel model, const ModeRequest& request) {
         for (size_t i = 0; i < m.shapes.size(); ++i)
             m.shapes[i] = classifyViaductMode(m.model, m.system, m.solution.shapes.col(i));
     return m;
+}
+
+ModalBridge makeModalBridge(const ViaductModes& m, double damping_ratio) {
+    std::vector<std::string> descriptions;
+    for (const ViaductModeShape& s : m.shapes) descriptions.push_back(s.description);
+    return makeViaductModalBridge(m.model, m.system, m.solution, descriptions, damping_ratio);
 }
 
 }  // namespace tb

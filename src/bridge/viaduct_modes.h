@@ -4,6 +4,7 @@
 #pragma once
 
 #include "bridge/fe_assembly.h"
+#include "bridge/modal_bridge.h"
 #include "bridge/modal_solver.h"
 #include "bridge/viaduct_mode_shapes.h"
 #include "bridge/viaduct_model.h"
@@ -21,5 +22,9 @@ struct ViaductModes {
 };
 
 ViaductModes solveViaductModes(ViaductModel model, const ModeRequest& request);
+
+// The ModalBridge a solver reads (bridge/viaduct_modal_bridge.h), each mode
+// labelled by its shape and given `damping_ratio`.
+ModalBridge makeModalBridge(const ViaductModes& m, double damping_ratio);
 
 }  // namespace tb

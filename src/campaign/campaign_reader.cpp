@@ -69,12 +69,12 @@ void CampaignReader::readRunSettings(const toml::table& root, Campaign& c) const
         } else {
             c.en1991_modes = false;
             c.base.modes = ModeRequest{};
-            c.base.modes.count = requireInteger(root, "modes", "the campaign", 1, 100000);
+            c.base.modes.count = requireInteger(root, "modes", "the campaign", 1, kMaxModeCount);
         }
     } else if (root.get("fmax_hz")) {
         c.en1991_modes = false;
         c.base.modes = ModeRequest{};
-        c.base.modes.fmax_hz = requirePositive(root, "fmax_hz", "the campaign");
+        c.base.modes.fmax_hz = requireInRange(root, "fmax_hz", "the campaign", 0, kMaxModeFrequency_hz);
     }
     if (root.get("limits")) {
         const toml::table& l = requireTable(root, "limits");

@@ -79,7 +79,7 @@ void addAmbientCommand(CLI::App& app) {
         ->required();
     cmd->add_option("--noise", o->noise, "Measurement noise, as a share of each channel's RMS")->check(numberIn(0, 10));
     cmd->add_option("--seed", o->seed, "Random seed")->check(integerIn(0, 4294967295LL));
-    cmd->add_option("--modes", o->modes, "Modes of a solved bridge (default 300)")->check(integerIn(1, 100000));
+    cmd->add_option("--modes", o->modes, "Modes of a solved bridge (default 300)")->check(integerIn(1, kMaxModeCount));
     cmd->add_option("--cache", o->cache_dir, "Modal cache directory (default out/cache)")->check(kNonEmptyPath);
     cmd->add_option("-o,--output", o->output, "Records file (default out/ambient.csv)")->check(kNonEmptyPath);
     cmd->callback([o] { runAmbient(*o); });

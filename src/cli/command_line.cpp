@@ -16,7 +16,7 @@ Outcome classifyCurrentException() {
     try {
         throw;
     } catch (const CommandFailed& e) {
-        return {e.exit_code, ""};
+        return {e.exit_code, e.message.empty() ? "" : "error: " + e.message};
     } catch (const InputError& e) {
         return {kExitBadInput, std::string("error: ") + e.what()};
     } catch (const ResultError& e) {

@@ -12,9 +12,11 @@
 
 namespace tb::cli {
 
-// Thrown by a command that has said what went wrong and ends with this exit code.
+// Thrown by a command that ends with this exit code: it has said what went
+// wrong, or `message` says it (printed after "error: ").
 struct CommandFailed {
     int exit_code;  // cli/exit_codes.h
+    std::string message = {};
 };
 
 void addRunCommand(CLI::App& app);
@@ -39,6 +41,14 @@ CampaignPlan prepareCampaign(const Campaign& c);
 // Every case's record, those missing from DIR/cases run on `threads`
 // threads (0: every core), with a progress line.
 std::vector<nlohmann::json> runCampaignCases(const CampaignPlan& plan, const std::string& dir, int threads);
+
+// The scenario at every speed from from_kmh to to_kmh by step_kmh (each
+// above 0 up to kMaxSpeed_kmh): a campaign of one train over one bridge,
+// its cases run on `threads` threads (0: every core) and kept in DIR/cases,
+// so that a sweep stopped halfway resumes. What sweep.json holds; a speed
+// that fails or diverges ends it with CommandFailed saying which.
+nlohmann::json runSweep(const Scenario& s, double from_kmh, double to_kmh, double step_kmh, const std::string& dir,
+                        int threads);
 
 // The --solver option of run and sweep, checked against the solvers' names.
 void addSolverOption(CLI::App& cmd, std::string& solver);

@@ -6,6 +6,7 @@
 #include "output/compare_outputs.h"
 #include "output/run_outputs.h"
 #include "scenario/scenario_bridge.h"
+#include "scenario/scenario_run.h"
 #include "scenario/scenario_track.h"
 #include "vehicle/consist.h"
 
@@ -24,17 +25,15 @@ void compare(const Options& o) {
     std::cerr << "trainbridge compare: " << s.file << "\n  " << train.name << " at " << msToKmh(s.run.placement.speed_m_s)
               << " km/h over " << s.bridge_file << "\n";
     const ModalBridge bridge = loadScenarioBridge(s);
-    // One profile for every solver with vehicles; the moving-load model has
-    // none to feel it and runs on smooth rails.
+    // One profile for every solver with vehicles.
     s.run.irregularity = makeScenarioIrregularity(s, train, bridge, s.run.placement.speed_m_s);
     std::cerr << "  track: " << describeIrregularity(s.irregularity) << "\n";
-    Scenario smooth = s;
-    smooth.run.irregularity = nullptr;
     std::vector<Results> runs;
     for (const NamedValue<SolverKind>& solver : kSolverNames) {
-        const bool rough = s.run.irregularity && solver.value != SolverKind::MovingLoad;
-        std::cerr << "  " << solver.name << (s.run.irregularity && !rough ? " (smooth rails: no vehicles)" : "") << "\n";
-        runs.push_back(runScenarioSolver(rough || !s.run.irregularity ? s : smooth, solver.value, train, bridge, "compare"));
+        const Scenario run = makeSolverScenario(s, solver.value);
+        std::cerr << "  " << solver.name << (s.run.irregularity && !run.run.irregularity ? " (smooth rails: no vehicles)" : "")
+                  << "\n";
+        runs.push_back(runScenarioSolver(run, solver.value, train, bridge, "compare"));
         std::cerr << "\r  " << solver.name << ": " << runs.back().wall_time_s << " s of wall time\n";
     }
     OutputSet out(o.output_dir);

@@ -5,11 +5,13 @@
 #include "io/input_error.h"
 #include "io/output_set.h"
 #include "output/run_outputs.h"
+#include "output/run_vtk_files.h"
 #include "scenario/scenario_bridge.h"
 #include "scenario/scenario_run.h"
 #include "scenario/scenario_track.h"
 #include "vehicle/consist.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -17,7 +19,8 @@ namespace tb::cli {
 namespace {
 
 struct Options {
-    std::string scenario, output_dir = "out", solver;
+    std::string scenario, output_dir = "out", solver, vtk_dir;
+    double vtk_rate_hz = 50;
 };
 
 void run(const Options& o) {
@@ -35,6 +38,12 @@ void run(const Options& o) {
     OutputSet out(o.output_dir);
     writeRunOutputs(r, bridge, s.output, out.getDir());
     if (s.run.irregularity) writeIrregularity(*s.run.irregularity, out.getDir());
+    if (!o.vtk_dir.empty()) {
+        OutputSet vtk(o.vtk_dir);
+        writeRunVtkFiles(r, bridge, calcTrainLayout(train, bridge, s.run.placement.track), s.run.placement,
+                         std::min(o.vtk_rate_hz, r.output_rate_hz), vtk.getDir());
+        vtk.commit();
+    }
     out.commit();
     std::cerr << "\r  simulated " << r.time_s[r.time_s.size() - 1] << " s in " << r.wall_time_s
               << " s of wall time; results in " << o.output_dir << "/\n";
@@ -68,6 +77,11 @@ void addRunCommand(CLI::App& app) {
                     "(ETR500Y at 288 km/h over the Sesia viaduct)");
     cmd->add_option("-o,--output", o->output_dir, "Output directory (default out)")->check(kNonEmptyPath);
     addSolverOption(*cmd, o->solver);
+    cmd->add_option("--vtk", o->vtk_dir,
+                    "Also write DIR/run.pvd for ParaView: the rails deformed and the wheels over time")
+        ->check(kNonEmptyPath);
+    cmd->add_option("--vtk-rate", o->vtk_rate_hz, "Frames per second of --vtk (default 50; at most the output rate)")
+        ->check(numberIn(0, 1e4, true));
     cmd->callback([o] { run(*o); });
 }
 

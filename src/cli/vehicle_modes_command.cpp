@@ -1,12 +1,8 @@
 #include "cli/commands.h"
 
-#include "vehicle/linear_model.h"
+#include "output/mode_summaries.h"
 #include "vehicle/multibody_linearization.h"
-#include "vehicle/multibody_vehicle.h"
 #include "vehicle/urdf_reader.h"
-#include "vehicle/vehicle_modes.h"
-
-#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <iostream>
@@ -21,23 +17,10 @@ struct Options {
 
 void runVehicleModes(const Options& o) {
     const VehicleSpec spec = readVehicleSpec(o.file);
-    const LinearVehicleModel model = assembleLinearModel(spec);
-    const MultibodyVehicle vehicle(spec);
-    const LinearizedSystem lin = linearizeHeldVehicle(vehicle, model, model.free);
-    std::vector<Dof> dofs;
-    for (int i : model.free) dofs.push_back(model.dofs[i]);
-    const std::vector<VehicleMode> modes = calcVehicleModes(spec, dofs, lin.M, lin.C, lin.K);
+    const std::vector<VehicleMode> modes = calcHeldVehicleModes(spec);
 
     if (o.json) {
-        nlohmann::json j;
-        j["vehicle"] = spec.name;
-        j["modes"] = nlohmann::json::array();
-        for (const VehicleMode& m : modes)
-            j["modes"].push_back({{"frequency_hz", m.frequency_hz},
-                                  {"damped_frequency_hz", m.damped_frequency_hz},
-                                  {"damping_ratio", m.damping_ratio},
-                                  {"description", m.description}});
-        std::cout << j.dump(2) << "\n";
+        std::cout << describeVehicleModes(spec.name, modes).dump(2) << "\n";
         return;
     }
     std::printf("%s (%s): %zu modes on a rigid track (wheelsets held),\n"

@@ -1,5 +1,6 @@
 #include "coupling/modal_bridge_force.h"
 
+#include "coupling/coupling_settings.h"
 #include "coupling/rail_irregularity.h"
 #include "coupling/wheel_rail_contact.h"
 
@@ -118,7 +119,7 @@ void ModalBridgeForce::setModalState(SimTK::State& s, const Eigen::VectorXd& q,
 }
 
 double ModalBridgeForce::findWheelX(const SimTK::State& s, int wheel) const {
-    return front_x0_m_ + speed_m_s_ * s.getTime() + wheels_[wheel].x_ref_m;
+    return TrainPlacement{0, speed_m_s_, front_x0_m_}.findWheelX(wheels_[wheel].x_ref_m, s.getTime());
 }
 
 ModalBridgeForce::WheelRail ModalBridgeForce::calcWheelRail(const SimTK::State& s, int i, ModalRef q) const {

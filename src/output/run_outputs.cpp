@@ -122,21 +122,19 @@ void writeRunOutputs(const Results& r, const ModalBridge& b, const OutputSetting
     writeRunOutputs(r, calcBridgeHistories(r, b, o), o, dir);
 }
 
-void writeRunOutputs(const Results& r, const BridgeHistories& h, const OutputSettings& o, const std::string& dir) {
-    makeOutputDirectory(dir);
-    std::vector<Series> bridge, records;
+std::vector<Series> listBridgeSeries(const BridgeHistories& h) {
+    std::vector<Series> bridge;
     for (const BridgeHistories::Point& p : h.points) {
         bridge.push_back({p.name + "_displacement_m", p.displacement});
         bridge.push_back({p.name + "_acceleration_mps2", p.acceleration});
         bridge.push_back({p.name + "_acceleration_filtered_mps2", p.filtered});
-        // The accelerations again, named by their sensor alone: the layout
-        // that `oma` reads (and `ambient` writes), for identification from a run.
-        records.push_back({p.name, p.acceleration});
     }
     for (const Series& e : h.strains) bridge.push_back({e.column + "_strain", e.values});
     for (const Series& f : h.studs) bridge.push_back({f.column + "_force_N", f.values});
-    writeCsv(dir + "/bridge.csv", "bridge time histories", r.time_s, bridge);
-    writeCsv(dir + "/records.csv", "acceleration records", r.time_s, records);
+    return bridge;
+}
+
+std::vector<Series> listVehicleSeries(const Results& r) {
     std::vector<Series> vehicles;
     for (int v = 0; v < static_cast<int>(r.vehicle_type.size()); ++v) {
         const std::string name = "v" + std::to_string(v + 1) + "_carbody_";
@@ -148,14 +146,30 @@ void writeRunOutputs(const Results& r, const BridgeHistories& h, const OutputSet
             vehicles.push_back({r.floor_point_names[p] + "_lateral_acceleration_mps2", r.floor_lateral_mps2.col(p)});
         }
     }
-    if (!vehicles.empty())  // the moving-load model has no vehicles to write
-        writeCsv(dir + "/vehicles.csv", "car-body accelerations", r.time_s, vehicles);
+    return vehicles;
+}
+
+std::vector<Series> listWheelSeries(const Results& r) {
     std::vector<Series> wheels;
     for (size_t w = 0; w < r.wheel_names.size(); ++w) {
         wheels.push_back({r.wheel_names[w] + "_normal_N", r.wheel_normal_N.col(w)});
         wheels.push_back({r.wheel_names[w] + "_lateral_N", r.wheel_lateral_N.col(w)});
     }
-    writeCsv(dir + "/wheel_rail.csv", "wheel-rail forces", r.time_s, wheels);
+    return wheels;
+}
+
+void writeRunOutputs(const Results& r, const BridgeHistories& h, const OutputSettings& o, const std::string& dir) {
+    makeOutputDirectory(dir);
+    // The accelerations again, named by their sensor alone: the layout that
+    // `oma` reads (and `ambient` writes), for identification from a run.
+    std::vector<Series> records;
+    for (const BridgeHistories::Point& p : h.points) records.push_back({p.name, p.acceleration});
+    writeCsv(dir + "/bridge.csv", "bridge time histories", r.time_s, listBridgeSeries(h));
+    writeCsv(dir + "/records.csv", "acceleration records", r.time_s, records);
+    const std::vector<Series> vehicles = listVehicleSeries(r);
+    if (!vehicles.empty())  // the moving-load model has no vehicles to write
+        writeCsv(dir + "/vehicles.csv", "car-body accelerations", r.time_s, vehicles);
+    writeCsv(dir + "/wheel_rail.csv", "wheel-rail forces", r.time_s, listWheelSeries(r));
     // The study's Figs. 16c, 17c and 22c for the bridge, and the same for the floors.
     std::vector<Series> third_octave;
     for (const BridgeHistories::Point& p : h.points) third_octave.push_back({p.name + "_acceleration_mps2", p.acceleration});

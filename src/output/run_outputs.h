@@ -41,6 +41,12 @@ BridgeHistories calcBridgeHistories(const Results& r, const ModalBridge& b, cons
 // and the wheel loads, and the solver's cost.
 nlohmann::json summariseRun(const Results& r, const BridgeHistories& h, const OutputSettings& o);
 
+// The columns after time_s of bridge.csv, vehicles.csv and wheel_rail.csv,
+// named as the files and the Python module name them.
+std::vector<Series> listBridgeSeries(const BridgeHistories& h);
+std::vector<Series> listVehicleSeries(const Results& r);  // empty without vehicles
+std::vector<Series> listWheelSeries(const Results& r);
+
 // Every file is written whole or not at all.
 void writeRunOutputs(const Results& r, const ModalBridge& bridge, const OutputSettings& o,
                      const std::string& dir);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 namespace tb {
 namespace {
@@ -47,9 +48,9 @@ struct ScenarioParser {
         if (root.get("modes") && root.get("fmax_hz"))
             r.fail(root.get("fmax_hz"), "give either modes or fmax_hz, not both");
         if (root.get("modes")) {
-            s.modes.count = r.requireInteger(root, "modes", "the scenario", 1, 100000);
+            s.modes.count = r.requireInteger(root, "modes", "the scenario", 1, kMaxModeCount);
         } else if (root.get("fmax_hz")) {
-            s.modes.fmax_hz = r.requirePositive(root, "fmax_hz", "the scenario");
+            s.modes.fmax_hz = r.requireInRange(root, "fmax_hz", "the scenario", 0, kMaxModeFrequency_hz);
         } else {
             r.fail(&root, "the scenario needs modes (a count) or fmax_hz");
         }
@@ -260,6 +261,14 @@ Scenario readScenario(const std::string& path) {
     const toml::table root = reader.parse();
     Scenario s = parseScenario(reader, root, std::filesystem::path(path).parent_path());
     s.text = readInputText(path, "the scenario");
+    return s;
+}
+
+Scenario parseScenarioTable(const toml::table& root, const std::string& source, const std::string& dir) {
+    Scenario s = parseScenario(TomlReader(source), root, dir);
+    std::ostringstream text;
+    text << toml::toml_formatter(root);
+    s.text = text.str();
     return s;
 }
 

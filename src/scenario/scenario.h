@@ -11,6 +11,8 @@
 #include "solvers/run_settings.h"
 #include "solvers/solver_kind.h"
 
+#include <toml++/toml.h>
+
 #include <map>
 #include <string>
 #include <vector>
@@ -38,6 +40,10 @@ struct Scenario {
 };
 
 Scenario readScenario(const std::string& path);
+// A scenario built as a table elsewhere (the Python module's dicts): errors
+// name `source` and the key, paths are relative to `dir`; its text is the
+// table written as TOML.
+Scenario parseScenarioTable(const toml::table& root, const std::string& source, const std::string& dir);
 Scenario readDefaultScenario();
 // The file, or the embedded default when the path is empty (what every command takes).
 Scenario readScenarioOrDefault(const std::string& path);

@@ -7,6 +7,12 @@
 
 namespace tb {
 
+Scenario makeSolverScenario(const Scenario& s, SolverKind solver) {
+    Scenario out = s;
+    if (solver == SolverKind::MovingLoad) out.run.irregularity = nullptr;
+    return out;
+}
+
 Results runScenario(const Scenario& s, SolverKind solver, const Train& train, const ModalBridge& bridge,
                     const std::function<void(double, double)>& progress) {
     if (solver == SolverKind::MovingLoad && s.run.irregularity)

@@ -58,7 +58,7 @@ Results calcMovingLoadResponse(const ModalBridge& bridge, const std::vector<Movi
     const double h = 1 / settings.output_rate_hz / substeps;
     const ExactModalStep exact(bridge, h);
     const RailShapes rail(bridge);
-    const double speed = settings.placement.speed_m_s, x0 = settings.placement.front_x0_m;
+    const double speed = settings.placement.speed_m_s;
     const int n = bridge.getModeCount(), samples = calcSampleCount(settings, t_end);
     checkStepCount(t_end, h, "[moving_load] step_s");
     const Eigen::ArrayXd omega2 = bridge.calcAngularFrequencies().array().square();
@@ -67,7 +67,7 @@ Results calcMovingLoadResponse(const ModalBridge& bridge, const std::vector<Movi
     auto calcModalForce = [&](double t, Eigen::VectorXd& p) {
         p.setZero();
         for (const MovingLoad& l : loads)
-            rail.addWheelLoad(rail.findPoint(l.rail_line, x0 + speed * t + l.x_ref_m), l.load_N, 0, 0, p);
+            rail.addWheelLoad(rail.findPoint(l.rail_line, settings.placement.findWheelX(l.x_ref_m, t)), l.load_N, 0, 0, p);
     };
     Results r = allocateResults(SolverKind::MovingLoad, speed, settings.output_rate_hz, samples, n, 0, 0);
     Eigen::ArrayXd q = Eigen::ArrayXd::Zero(n), qdot = q;

@@ -2,6 +2,7 @@
 // spectral synthesis by the inverse FFT (Eigen's, as signal/lowpass.cpp).
 #include "track/profile_generator.h"
 
+#include "common/format_number.h"
 #include "common/units.h"
 #include "common/unusable_settings.h"
 
@@ -22,12 +23,6 @@ constexpr int kMaxSamples = 1 << 22;
 // The default spacing and the coarsest one, as fractions of the shortest wavelength.
 constexpr double kDefaultSamplesPerWave = 20;
 constexpr double kMinSamplesPerWave = 4;
-
-std::string formatNumber(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
 
 void requirePositive(double v, const char* what) {
     if (!std::isfinite(v) || v <= 0)

@@ -53,4 +53,13 @@ LinearizedSystem linearizeHeldVehicle(const MultibodyVehicle& vehicle,
     return lin;
 }
 
+std::vector<VehicleMode> calcHeldVehicleModes(const VehicleSpec& spec) {
+    const LinearVehicleModel model = assembleLinearModel(spec);
+    const MultibodyVehicle vehicle(spec);
+    const LinearizedSystem lin = linearizeHeldVehicle(vehicle, model, model.free);
+    std::vector<Dof> dofs;
+    for (int i : model.free) dofs.push_back(model.dofs[i]);
+    return calcVehicleModes(spec, dofs, lin.M, lin.C, lin.K);
+}
+
 }  // namespace tb

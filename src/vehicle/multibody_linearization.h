@@ -6,6 +6,7 @@
 
 #include "vehicle/linear_model.h"
 #include "vehicle/multibody_vehicle.h"
+#include "vehicle/vehicle_modes.h"
 
 #include <Eigen/Core>
 
@@ -21,5 +22,10 @@ struct LinearizedSystem {
 LinearizedSystem linearizeHeldVehicle(const MultibodyVehicle& vehicle,
                                       const LinearVehicleModel& model,
                                       const std::vector<int>& coordinates);
+
+// What `vehicle-modes` lists (the study's Table 6): the modes of the Simbody
+// model linearised about static equilibrium, wheelsets held, over its free
+// coordinates.
+std::vector<VehicleMode> calcHeldVehicleModes(const VehicleSpec& spec);
 
 }  // namespace tb

@@ -1,0 +1,142 @@
+# bridge-modes --vtk: the files VTK's own reader opens, with the mesh's
+# points and cells as the model file lists them, and mode shapes that are
+# the closed form's, the modal file's and --json's.
+import json
+import math
+import tomllib
+
+import numpy as np
+import pytest
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+from conftest import SOURCE, TESTDATA, read_json, run_cli
+
+# Each element kind's VTK cell (line, quad, hexahedron, vertex), in the order the file's are drawn.
+VTK_TYPES = {"beam": 3, "shell": 9, "solid": 12, "spring": 3, "rigid_link": 3, "coupled_dofs": 3, "mass": 1}
+DRAWN_ORDER = ["beam", "shell", "solid", "spring", "link", "mass"]
+
+
+def drawn_order(element):
+    kind = "link" if element["type"] in ("rigid_link", "coupled_dofs") else element["type"]
+    return DRAWN_ORDER.index(kind)
+
+
+def read_vtu(path):
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    assert reader.GetErrorCode() == 0
+    grid = reader.GetOutput()
+    assert grid.GetNumberOfPoints() > 0
+    return grid
+
+
+def field_strings(grid, name):
+    a = grid.GetFieldData().GetAbstractArray(name)
+    return [a.GetValue(i) for i in range(a.GetNumberOfValues())]
+
+
+def field_numbers(grid, name):
+    return vtk_to_numpy(grid.GetFieldData().GetArray(name))
+
+
+def mode(grid, k):
+    return vtk_to_numpy(grid.GetPointData().GetArray(f"mode_{k:03d}"))
+
+
+@pytest.mark.parametrize("model", ["beam.toml", "shells.toml", "solid_bar.toml"])
+def test_an_fe_model_is_drawn_element_for_element(model, tmp_path):
+    path = TESTDATA / "bridge" / model
+    _, out, _ = run_cli("bridge-modes", path, "--modes", 3, "--json", "--vtk", tmp_path)
+    listed = json.loads(out)
+    grid = read_vtu(tmp_path / "modes.vtu")
+    fe = tomllib.loads(path.read_text())
+    np.testing.assert_array_equal(vtk_to_numpy(grid.GetPoints().GetData()), np.array(fe["nodes"], dtype=float))
+    cells = sorted(fe["elements"], key=drawn_order)  # stable: in file order within a kind
+    assert grid.GetNumberOfCells() == len(cells)
+    for i, e in enumerate(cells):
+        assert grid.GetCellType(i) == VTK_TYPES[e["type"]]
+        ids = grid.GetCell(i).GetPointIds()
+        assert [ids.GetId(j) for j in range(ids.GetNumberOfIds())] == e.get("nodes", [e.get("node")])
+    kinds = field_strings(grid, "element_kinds")
+    drawn = vtk_to_numpy(grid.GetCellData().GetArray("element_kind"))
+    assert [kinds[int(k)] for k in drawn] == [DRAWN_ORDER[drawn_order(e)].replace("mass", "point_mass") for e in cells]
+    assert list(field_numbers(grid, "frequency_hz")) == [m["frequency_hz"] for m in listed["modes"]]
+    assert field_strings(grid, "description") == [m["description"] for m in listed["modes"]]
+    assert mode(grid, 3).shape == (len(fe["nodes"]), 3)
+    assert grid.GetPointData().GetArray("mode_004") is None
+
+
+def test_the_solid_bars_first_mode_is_axial_and_held_where_supported(tmp_path):
+    path = TESTDATA / "bridge" / "solid_bar.toml"
+    run_cli("bridge-modes", path, "--modes", 1, "--vtk", tmp_path)
+    grid = read_vtu(tmp_path / "modes.vtu")
+    u = mode(grid, 1)
+    x = vtk_to_numpy(grid.GetPoints().GetData())[:, 0]
+    np.testing.assert_array_equal(u[:, 1:], 0)  # every node held laterally
+    np.testing.assert_array_equal(u[x == 0, 0], 0)
+    # A quarter wave: the far end moves most, the middle sin(pi/4) of it in the continuum
+    # and a little more in two linear elements (their k h = pi / 4 dispersion).
+    assert abs(u[x == 2, 0]).min() > abs(u[x == 1, 0]).max() > 0
+
+
+def test_a_closed_form_beam_is_drawn_as_its_rail_line_with_its_sines(tmp_path):
+    beam = SOURCE / "bridge" / "verification" / "simply_supported_beam.toml"
+    run_cli("bridge-modes", beam, "--vtk", tmp_path)
+    grid = read_vtu(tmp_path / "modes.vtu")
+    L, m = 25.0, 2303.0
+    x = vtk_to_numpy(grid.GetPoints().GetData())[:, 0]
+    assert grid.GetNumberOfCells() == 1 and grid.GetCellType(0) == 4  # one polyline
+    for k in range(1, 11):
+        np.testing.assert_allclose(mode(grid, k)[:, 2], math.sqrt(2 / (m * L)) * np.sin(k * math.pi * x / L),
+                                   rtol=0, atol=1e-14)
+
+
+def test_a_viaducts_shapes_at_its_rails_are_the_modal_files(tmp_path):
+    span = SOURCE / "bridge" / "sesia" / "span2-beam.toml"
+    run_cli("bridge-modes", span, "--modes", 6, "-o", tmp_path / "modal.json", "--vtk", tmp_path / "vtk")
+    grid = read_vtu(tmp_path / "vtk" / "modes.vtu")
+    points = vtk_to_numpy(grid.GetPoints().GetData())
+    modal = read_json(tmp_path / "modal.json")
+    assert list(field_numbers(grid, "frequency_hz")) == [m["frequency_hz"] for m in modal["modes"]]
+    for line in modal["rail_lines"]:
+        vertical = np.array(line["vertical_m"])
+        for node, x in enumerate(line["x_m"]):
+            here = np.flatnonzero((abs(points[:, 0] - x) < 1e-9) & (abs(points[:, 1] - line["y_m"]) < 1e-9))
+            assert len(here) > 0, f"{line['name']} node at x = {x} m"
+            uz = np.array([mode(grid, k + 1)[here, 2] for k in range(6)])  # modes x candidates
+            matches = [np.allclose(uz[:, c], vertical[node], rtol=1e-12, atol=0) for c in range(len(here))]
+            assert any(matches), f"{line['name']} node at x = {x} m"
+
+
+def test_a_runs_frames_show_the_rail_and_the_wheels_where_the_run_has_them(quarter_car, tmp_path):
+    import xml.etree.ElementTree as ET
+
+    run_cli("run", quarter_car, "-o", tmp_path / "out", "--vtk", tmp_path / "vtk", "--vtk-rate", 100)
+    steps = ET.parse(tmp_path / "vtk" / "run.pvd").getroot().find("Collection").findall("DataSet")
+    bridge = {name: values for name, values in zip(*_read_columns(tmp_path / "out" / "bridge.csv"))}
+    time_s = bridge["time_s"]
+    # 1000 Hz of output at 100 frames per second: every tenth sample.
+    assert len(steps) == len(range(0, len(time_s), 10))
+    for n, step in enumerate(steps[::25]):
+        k = 250 * n
+        assert float(step.get("timestep")) == pytest.approx(time_s[k], abs=1e-9)
+        grid = read_vtu(tmp_path / "vtk" / step.get("file"))
+        points = vtk_to_numpy(grid.GetPoints().GetData())
+        u = vtk_to_numpy(grid.GetPointData().GetArray("displacement"))
+        # The beam's rail line is the beam: at midspan, the recovery row's displacement.
+        mid = np.flatnonzero((abs(points[:, 0] - 12.5) < 1e-9))
+        assert grid.GetCellType(0) == 4 and len(mid) >= 1
+        assert u[mid[0], 2] == pytest.approx(bridge["midspan_displacement_m"][k], rel=1e-6, abs=1e-12)
+        wheels = [c for c in range(grid.GetNumberOfCells()) if grid.GetCellType(c) == 1]
+        assert len(wheels) == 2  # the quarter car's wheelset, both wheels
+
+
+def _read_columns(path):
+    import csv
+
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    values = np.array(rows[1:], dtype=float)
+    return rows[0], [values[:, k] for k in range(values.shape[1])]
