@@ -116,6 +116,14 @@ add_subdirectory(fuzz)
 # module against the command line on the same input; those of a second or
 # more (measured) are slow.
 if(TRAINBRIDGE_PYTHON)
+  set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRAINBRIDGE_BINARY=$<TARGET_FILE:trainbridge>;TRAINBRIDGE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # Under the sanitizers the module needs ASan's runtime loaded before the
+  # interpreter's own allocations; the interpreter's leaks are not ours.
+  if(TRAINBRIDGE_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+      OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_env "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
   foreach(area scenario run modes threads vtk)
     add_test(NAME python.${area} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${area}.py)
@@ -123,8 +131,13 @@ if(TRAINBRIDGE_PYTHON)
     if(area STREQUAL "modes")
       set(label fast)
     endif()
-    set_tests_properties(python.${area} PROPERTIES LABELS ${label} ENVIRONMENT
-      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRAINBRIDGE_BINARY=$<TARGET_FILE:trainbridge>;TRAINBRIDGE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    set_tests_properties(python.${area} PROPERTIES LABELS ${label} ENVIRONMENT "${python_env}")
   endforeach()
-  add_dependencies(trainbridge_python trainbridge)
+  # The worked notebook, executed as a user would (nbconvert); a default job.
+  set(notebook_dir ${CMAKE_CURRENT_BINARY_DIR}/notebook)
+  add_test(NAME python.notebook COMMAND ${Python_EXECUTABLE} -m nbconvert --to notebook --execute
+    --ExecutePreprocessor.timeout=1800 --output-dir ${notebook_dir} --output default_job
+    ${PROJECT_SOURCE_DIR}/docs/examples/default_job.ipynb)
+  set_tests_properties(python.notebook PROPERTIES LABELS system ENVIRONMENT
+    "${python_env};TRAINBRIDGE_PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRAINBRIDGE_FIGURES=${notebook_dir}/figures;TRAINBRIDGE_CACHE_DIR=${notebook_dir}/cache")
 endif()

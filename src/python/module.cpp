@@ -221,8 +221,9 @@ PYBIND11_MODULE(trainbridge, m) {
             "A new scenario: these keys laid over this one's (tables merged key by key), its paths "
             "still relative to base_dir")
         .def("__repr__", [](const ScenarioSource& s) {
-            return "<trainbridge.Scenario " + s.scenario.file + ": " + std::to_string(tb::msToKmh(s.scenario.run.placement.speed_m_s)) +
-                   " km/h, " + tb::getSolverName(s.scenario.solver) + ">";
+            return "<trainbridge.Scenario " + s.scenario.file + ": " +
+                   tb::formatNumber(tb::msToKmh(s.scenario.run.placement.speed_m_s)) + " km/h, " +
+                   tb::getSolverName(s.scenario.solver) + ">";
         });
 
     m.def(
