@@ -42,6 +42,7 @@ add_library(trainbridge_core STATIC
   oma/record_window.cpp
   oma/model_matching.cpp
   oma/ambient.cpp
+  oma/identification.cpp
   track/track_spectrum.cpp
   track/profile_generator.cpp
   track/irregularity_profile.cpp

@@ -124,7 +124,7 @@ if(TRAINBRIDGE_PYTHON)
       OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND python_env "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
-  foreach(area scenario run modes threads vtk)
+  foreach(area scenario run modes threads vtk signal)
     add_test(NAME python.${area} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${area}.py)
     set(label slow)

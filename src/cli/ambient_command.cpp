@@ -6,6 +6,7 @@
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "oma/ambient.h"
+#include "oma/records_reader.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -74,7 +75,7 @@ void addAmbientCommand(CLI::App& app) {
         "ambient", "Synthetic ambient-vibration records of a bridge, in the layout oma reads");
     cmd->add_option("bridge", o->bridge, "Bridge (default bridge/sesia/sesia.toml)");
     cmd->add_option("--duration", o->duration_s, "Length of the records (s)")->required()->check(numberIn(0, 1e6, true));
-    cmd->add_option("--fs", o->fs_hz, "Sampling frequency (Hz)")->required()->check(numberIn(0, 1e6, true));
+    cmd->add_option("--fs", o->fs_hz, "Sampling frequency (Hz)")->required()->check(numberIn(0, kMaxSampleRate_hz, true));
     cmd->add_option("--channels", o->channels, "Outputs, comma-separated, e.g. 2B08Z,2C06Z")
         ->required();
     cmd->add_option("--noise", o->noise, "Measurement noise, as a share of each channel's RMS")->check(numberIn(0, 10));

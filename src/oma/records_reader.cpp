@@ -56,7 +56,7 @@ Records readRecordsCsv(const std::string& path) {
     r.data = Eigen::Map<Eigen::MatrixXd>(values.data(), r.channels.size(), n);
     if (has_time) {
         const double dt = (times.back() - times.front()) / (n - 1);
-        if (!(dt > 0 && 1 / dt <= 1e6))
+        if (!(dt > 0 && 1 / dt <= kMaxSampleRate_hz))
             throw InputError(path, 0, "time_s must increase, by a step of at least 1 microsecond (1 MHz)");
         for (int k = 1; k < n; ++k)
             if (!(std::abs(times[k] - times[k - 1] - dt) <= 1e-6 * dt + 1e-12))

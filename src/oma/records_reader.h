@@ -10,6 +10,9 @@
 
 namespace tb {
 
+// The highest sampling frequency records may have (a microsecond's step).
+inline constexpr double kMaxSampleRate_hz = 1e6;
+
 struct Records {
     std::vector<std::string> channels;
     Eigen::MatrixXd data;  // channels x samples

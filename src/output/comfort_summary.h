@@ -30,4 +30,19 @@ nlohmann::json summariseVehicleComfort(const Results& r, int vehicle,
 // without vehicles.
 nlohmann::json summariseTrainComfort(const Results& r, const nlohmann::json& vehicles);
 
+// What `comfort` reports on acceleration records (data: channels x
+// samples at fs): {"records": source, "fs_hz", "duration_s", "channels":
+// {NAME: describeChannelComfort}, "points": {POINT: {"axes",
+// "missing_axes", "n_mv" (or null and "n_mv_reason")}}}. A channel is told
+// by its name's end, POINT_AXIS_mps2 or POINT_AXIS_acceleration_mps2 with
+// AXIS vertical, lateral or longitudinal; other channels are left out.
+// InputError naming `source` for records without such a channel or sampled
+// below 10 Hz.
+struct RecordsComfort {
+    nlohmann::json summary;
+    std::vector<int> channels;  // the acceleration channels' rows, in the records' order
+};
+RecordsComfort summariseRecordsComfort(const std::vector<std::string>& names, const Eigen::MatrixXd& data, double fs,
+                                       ComfortWeighting vertical, const std::string& source);
+
 }  // namespace tb

@@ -7,7 +7,11 @@
 #include "common/units.h"
 #include "common/version.h"
 #include "cli/commands.h"
+#include "bridge/bridge_loader.h"
 #include "io/input_error.h"
+#include "oma/identification.h"
+#include "oma/records_reader.h"
+#include "output/comfort_summary.h"
 #include "io/output_error.h"
 #include "output/compare_outputs.h"
 #include "output/mode_summaries.h"
@@ -156,6 +160,66 @@ py::object sweep(const py::object& scenario, double from_kmh, double to_kmh, dou
     }));
 }
 
+// Records handed to oma and comfort are named so in their errors and outputs.
+constexpr const char* kArrayRecords = "the records";
+
+void checkSampleRate(double fs_hz) {
+    if (!(fs_hz > 0 && fs_hz <= kMaxSampleRate_hz))
+        throw InputError("fs_hz", 0, formatNumber(fs_hz) + ": expected a frequency above 0 up to " +
+                                         formatNumber(kMaxSampleRate_hz) + " Hz");
+}
+
+py::dict oma(const py::object& records, const std::vector<std::string>& refs, double fs_hz, const py::object& channels,
+             std::pair<int, int> orders, int block_rows, int decimate, const py::object& model,
+             const py::object& cache_dir) {
+    const ArrayRecords rec = callGuarded([&] {
+        checkSampleRate(fs_hz);
+        return toRecords(records, channels, kArrayRecords);
+    });
+    const std::string model_path = model.is_none() ? std::string() : callGuarded([&] { return findPath(model); });
+    const std::string cache = callGuarded([&] { return findPath(cache_dir); });
+    OmaSettings settings;
+    settings.refs = refs;
+    settings.ssi.min_order = orders.first;
+    settings.ssi.max_order = orders.second;
+    settings.ssi.block_rows = block_rows;
+    settings.decimate = decimate;
+    struct Identified {
+        nlohmann::json modes, stabilisation;
+    };
+    const Identified id = callReleased([&] {
+        ModalBridge bridge;
+        if (!model_path.empty()) {
+            ModeRequest request;
+            request.count = 300;  // as `oma --model`
+            bridge = loadModalBridge(model_path, request, cache);
+        }
+        const ModalBridge* matched = model_path.empty() ? nullptr : &bridge;
+        const Identification i = identifyModes(rec.channels, rec.data, fs_hz, settings, kArrayRecords, matched);
+        return Identified{describeIdentifiedModes(i, rec.channels, kArrayRecords, matched), describeStabilisation(i)};
+    });
+    return py::dict(py::arg("modes") = python::toPython(id.modes),
+                    py::arg("stabilisation") = python::toPython(id.stabilisation));
+}
+
+py::object comfort(const py::object& records, double fs_hz, const py::object& channels,
+                   const std::string& vertical_weighting) {
+    const ArrayRecords rec = callGuarded([&] {
+        checkSampleRate(fs_hz);
+        return toRecords(records, channels, kArrayRecords);
+    });
+    const ComfortWeighting vertical = callGuarded([&] {
+        const std::optional<ComfortWeighting> w = findNamed(kVerticalWeightingNames, vertical_weighting);
+        if (!w)
+            throw InputError("vertical_weighting", 0,
+                             "'" + vertical_weighting + "': expected " + listNames(kVerticalWeightingNames, "'"));
+        return *w;
+    });
+    return python::toPython(callReleased([&] {
+        return summariseRecordsComfort(rec.channels, rec.data, fs_hz, vertical, kArrayRecords).summary;
+    }));
+}
+
 py::object vehicleModes(const py::object& file) {
     const std::string path = callGuarded([&] { return findPath(file); });
     return python::toPython(callReleased([&] {
@@ -247,6 +311,16 @@ PYBIND11_MODULE(trainbridge, m) {
           "The scenario at every speed of the range, as sweep.json holds it (peaks per speed, the "
           "resonance, the critical speeds); cases run on `jobs` threads (0: every core) and are kept in "
           "cases_dir/cases when one is given, so that the same sweep resumes");
+    m.def("oma", &oma, py::arg("records"), py::arg("refs"), py::arg("fs_hz"), py::arg("channels") = py::none(),
+          py::arg("orders") = std::pair<int, int>{2, 80}, py::arg("block_rows") = 0, py::arg("decimate") = 1,
+          py::arg("model") = py::none(), py::arg("cache_dir") = "out/cache",
+          "Covariance SSI of records (a dict {channel: array}, or a 2-D array samples x channels with "
+          "`channels`) at fs_hz, as `oma` runs it: {modes (as modes.json), stabilisation (as "
+          "stabilisation.json)}; with a model (a bridge file), each mode's match (MAC)");
+    m.def("comfort", &comfort, py::arg("records"), py::arg("fs_hz"), py::arg("channels") = py::none(),
+          py::arg("vertical_weighting") = "Wb",
+          "The ride-comfort indices of acceleration records (channels named ..._vertical_mps2, "
+          "..._lateral_mps2, ..._longitudinal_mps2, or a run's vehicles columns), as comfort.json holds them");
     m.def("vehicle_modes", &vehicleModes, py::arg("file"),
           "The modes of one vehicle (URDF) on a rigid track, as vehicle-modes --json prints them");
     m.def("bridge_modes", &bridgeModes, py::arg("model"), py::arg("modes") = py::none(),

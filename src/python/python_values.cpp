@@ -4,7 +4,10 @@
 
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
+#include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace py = pybind11;
@@ -102,6 +105,47 @@ toml::table mergeTables(toml::table base, const toml::table& changes) {
             base.insert_or_assign(key, value);
     }
     return base;
+}
+
+ArrayRecords toRecords(const py::object& records, const py::object& channels, const std::string& source) {
+    ArrayRecords out;
+    std::vector<Eigen::VectorXd> columns;
+    if (py::isinstance<py::dict>(records)) {
+        if (!channels.is_none()) throw InputError(source, 0, "channels: give them for a 2-D array, not with a dict");
+        for (const auto& [name, values] : records.cast<py::dict>()) {
+            out.channels.push_back(py::str(name).cast<std::string>());
+            const auto a = py::array_t<double, py::array::forcecast>::ensure(values);
+            if (!a || a.ndim() != 1)
+                throw InputError(source, 0, "channel '" + out.channels.back() + "': expected a 1-D array of numbers");
+            columns.push_back(a.cast<Eigen::VectorXd>());
+        }
+    } else {
+        const auto a = py::array_t<double, py::array::forcecast>::ensure(records);
+        if (!a || a.ndim() != 2) throw InputError(source, 0, "expected a dict of 1-D arrays or a 2-D array (samples x channels)");
+        if (channels.is_none()) throw InputError(source, 0, "channels: a 2-D array needs its columns' names");
+        out.channels = channels.cast<std::vector<std::string>>();
+        if (static_cast<py::ssize_t>(out.channels.size()) != a.shape(1))
+            throw InputError(source, 0, std::to_string(out.channels.size()) + " channel names for " +
+                                            std::to_string(a.shape(1)) + " columns");
+        const Eigen::MatrixXd m = a.cast<Eigen::MatrixXd>();
+        for (int c = 0; c < m.cols(); ++c) columns.push_back(m.col(c));
+    }
+    if (columns.empty()) throw InputError(source, 0, "no channel");
+    out.data.resize(columns.size(), columns.front().size());
+    for (size_t c = 0; c < columns.size(); ++c) {
+        const std::string& name = out.channels[c];
+        if (std::count(out.channels.begin(), out.channels.end(), name) > 1)
+            throw InputError(source, 0, "channel '" + name + "' given twice");
+        if (columns[c].size() != out.data.cols())
+            throw InputError(source, 0, "channel '" + name + "' has " + std::to_string(columns[c].size()) +
+                                            " samples, the first " + std::to_string(out.data.cols()));
+        for (int k = 0; k < columns[c].size(); ++k)
+            if (!std::isfinite(columns[c][k]))
+                throw InputError(source, 0, "channel '" + name + "', sample " + std::to_string(k) + ": not a finite number");
+        out.data.row(c) = columns[c].transpose();
+    }
+    if (out.data.cols() < 2) throw InputError(source, 0, "fewer than two samples");
+    return out;
 }
 
 py::dict toPython(const std::vector<Series>& series) {

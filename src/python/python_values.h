@@ -25,6 +25,16 @@ toml::table toTomlTable(const pybind11::dict& d, const std::string& source);
 // key, any other value replaced.
 toml::table mergeTables(toml::table base, const toml::table& changes);
 
+// Records from Python: a dict {channel: 1-D array} in its order, or a 2-D
+// array (samples x channels) with `channels` naming its columns. InputError
+// naming `source` for channels of unequal length, fewer than two samples,
+// a name missing or given twice, or a value that is not a finite number.
+struct ArrayRecords {
+    std::vector<std::string> channels;
+    Eigen::MatrixXd data;  // channels x samples
+};
+ArrayRecords toRecords(const pybind11::object& records, const pybind11::object& channels, const std::string& source);
+
 // {column: array}, in the series' order.
 pybind11::dict toPython(const std::vector<Series>& series);
 
