@@ -40,7 +40,7 @@ void run(const Options& o) {
     if (s.run.irregularity) writeIrregularity(*s.run.irregularity, out.getDir());
     if (!o.vtk_dir.empty()) {
         OutputSet vtk(o.vtk_dir);
-        writeRunVtkFiles(r, bridge, calcTrainLayout(train, bridge, s.run.placement.track), s.run.placement,
+        writeRunVtkFiles(r, bridge, train, calcTrainLayout(train, bridge, s.run.placement.track), s.run.placement,
                          std::min(o.vtk_rate_hz, r.output_rate_hz), vtk.getDir());
         vtk.commit();
     }

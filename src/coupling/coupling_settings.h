@@ -25,9 +25,9 @@ struct TrainPlacement {
     double speed_m_s = 0;
     double front_x0_m = 0;         // the leading axle's position at t = 0 (negative: before the bridge)
 
-    // Where a wheel x_ref_m behind the leading axle (travelling frame, <= 0)
-    // is at time t: how every solver moves the train.
-    double findWheelX(double x_ref_m, double t_s) const { return front_x0_m + speed_m_s * t_s + x_ref_m; }
+    // Where a point of the train x_ref_m behind the leading axle (travelling
+    // frame, <= 0) is at time t: how every solver moves the train.
+    double findX(double x_ref_m, double t_s) const { return front_x0_m + speed_m_s * t_s + x_ref_m; }
 };
 
 }  // namespace tb

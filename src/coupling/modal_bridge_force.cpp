@@ -119,7 +119,7 @@ void ModalBridgeForce::setModalState(SimTK::State& s, const Eigen::VectorXd& q,
 }
 
 double ModalBridgeForce::findWheelX(const SimTK::State& s, int wheel) const {
-    return TrainPlacement{0, speed_m_s_, front_x0_m_}.findWheelX(wheels_[wheel].x_ref_m, s.getTime());
+    return TrainPlacement{0, speed_m_s_, front_x0_m_}.findX(wheels_[wheel].x_ref_m, s.getTime());
 }
 
 ModalBridgeForce::WheelRail ModalBridgeForce::calcWheelRail(const SimTK::State& s, int i, ModalRef q) const {

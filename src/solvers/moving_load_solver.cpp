@@ -67,7 +67,7 @@ Results calcMovingLoadResponse(const ModalBridge& bridge, const std::vector<Movi
     auto calcModalForce = [&](double t, Eigen::VectorXd& p) {
         p.setZero();
         for (const MovingLoad& l : loads)
-            rail.addWheelLoad(rail.findPoint(l.rail_line, settings.placement.findWheelX(l.x_ref_m, t)), l.load_N, 0, 0, p);
+            rail.addWheelLoad(rail.findPoint(l.rail_line, settings.placement.findX(l.x_ref_m, t)), l.load_N, 0, 0, p);
     };
     Results r = allocateResults(SolverKind::MovingLoad, speed, settings.output_rate_hz, samples, n, 0, 0);
     Eigen::ArrayXd q = Eigen::ArrayXd::Zero(n), qdot = q;

@@ -128,7 +128,7 @@ public:
         bool coupled = false;  // a wheel on the bridge
         for (size_t w = 0; w < motion_.size(); ++w)
             coupled |= motion_[w].predict(rail_, irregularity_.get(), layout_.wheels[w],
-                                          placement_.findWheelX(layout_.wheels[w].x_ref_m, t),
+                                          placement_.findX(layout_.wheels[w].x_ref_m, t),
                                           placement_.speed_m_s, qp, qdp);
         qddot_ = modes_.getQddot();  // first guess: the last step's
         relaxation_ = 1;

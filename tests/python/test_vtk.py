@@ -129,8 +129,17 @@ def test_a_runs_frames_show_the_rail_and_the_wheels_where_the_run_has_them(quart
         mid = np.flatnonzero((abs(points[:, 0] - 12.5) < 1e-9))
         assert grid.GetCellType(0) == 4 and len(mid) >= 1
         assert u[mid[0], 2] == pytest.approx(bridge["midspan_displacement_m"][k], rel=1e-6, abs=1e-12)
-        wheels = [c for c in range(grid.GetNumberOfCells()) if grid.GetCellType(c) == 1]
-        assert len(wheels) == 2  # the quarter car's wheelset, both wheels
+        parts = field_strings(grid, "parts")
+        part = [parts[int(p)] for p in vtk_to_numpy(grid.GetCellData().GetArray("part"))]
+        assert part.count("rail") == 1
+        assert part.count("wheel") == 2  # the quarter car's wheelset, both wheels
+        assert part.count("body") == 1   # its sprung mass
+        wheels = [c for c in range(grid.GetNumberOfCells()) if part[c] == "wheel"]
+        # A wheel runs on the rail: its displacement is the rail's where it stands.
+        x = points[grid.GetCell(wheels[0]).GetPointId(0), 0]
+        rail = [grid.GetCell(0).GetPointId(j) for j in range(grid.GetCell(0).GetNumberOfPoints())]
+        expected = np.interp(x, points[rail, 0], u[rail, 2], left=0, right=0)
+        assert u[grid.GetCell(wheels[0]).GetPointId(0), 2] == pytest.approx(expected, rel=1e-9, abs=1e-15)
 
 
 def _read_columns(path):
