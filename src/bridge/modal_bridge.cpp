@@ -1,6 +1,7 @@
 #include "bridge/modal_bridge.h"
 
 #include "bridge/modal_solver.h"
+#include "common/format_number.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/input_file.h"
@@ -184,8 +185,9 @@ const RecoveryRow& ModalBridge::findOutput(const std::string& output) const {
 void checkModalRanges(const ModalBridge& b, const std::string& source) {
     for (int i = 0; i < b.getModeCount(); ++i)
         if (!(b.frequency_hz[i] > 0 && b.frequency_hz[i] <= kMaxModeFrequency_hz) || !(b.damping_ratio[i] >= 0 && b.damping_ratio[i] < 1))
-            throw InputError(source, 0, "mode " + std::to_string(i + 1) + ": expected a frequency above 0 up to 100 kHz "
-                                        "and a damping ratio from 0 up to 1");
+            throw InputError(source, 0, "mode " + std::to_string(i + 1) + ": expected a frequency above 0 up to " +
+                                            formatNumber(kMaxModeFrequency_hz / 1e3) +
+                                            " kHz and a damping ratio from 0 up to 1");
     auto checkValues = [&](const Eigen::MatrixXd& A, const std::string& what) {
         if (!(A.array().abs() <= 1e10).all())
             throw InputError(source, 0, what + ": a value that is not a finite number of at most 1e10");

@@ -3,6 +3,8 @@
 // Sturm count so that no mode in the requested range is missed.
 #pragma once
 
+#include "common/units.h"
+
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
@@ -13,6 +15,8 @@ namespace tb {
 // the same).
 inline constexpr int kMaxModeCount = 100000;
 inline constexpr double kMaxModeFrequency_hz = 1e5;
+// What the commands solve a model for when the input asks for no number of modes.
+inline constexpr int kDefaultModeCount = 300;
 
 struct ModeRequest {
     int count = 0;        // the first `count` modes, or
@@ -25,6 +29,8 @@ struct ModalSolution {
     Eigen::MatrixXd shapes;   // M-orthonormal columns
     int windows = 0;          // shifts used
     int sturm_count = 0;      // eigenvalues below the top of the range, by LDL' inertia
+
+    Eigen::VectorXd calcFrequencies_hz() const { return omega2.cwiseSqrt() / kTwoPi; }
 };
 
 // Throws InputError(source, ...) for a request that cannot be met: more

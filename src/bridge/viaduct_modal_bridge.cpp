@@ -20,7 +20,7 @@ ModalBridge makeViaductModalBridge(const ViaductModel& v, const FeSystem& sys,
     ModalBridge b;
     b.name = v.name;
     b.length_m = v.stations.back().x_m;
-    b.frequency_hz = modes.omega2.cwiseSqrt() / kTwoPi;
+    b.frequency_hz = modes.calcFrequencies_hz();
     b.damping_ratio = Eigen::VectorXd::Constant(n, damping_ratio);
     b.descriptions = descriptions;
 

@@ -19,7 +19,7 @@ struct Options {
     std::string bridge = "bridge/sesia/sesia.toml", channels, output = "out/ambient.csv";
     std::string cache_dir = "out/cache";
     double duration_s = 0, fs_hz = 0, noise = 0.05;
-    int modes = 300;
+    int modes = kDefaultModeCount;
     unsigned seed = 1;
 };
 

@@ -49,7 +49,7 @@ void printModalBridge(const ModalBridge& b) {
 
 void printViaductModes(const ViaductModes& m, const nlohmann::json& j) {
     const ViaductModel& v = m.model;
-    const Eigen::VectorXd f = m.solution.omega2.cwiseSqrt() / kTwoPi;
+    const Eigen::VectorXd f = m.solution.calcFrequencies_hz();
     std::printf("%s: %ld independent dofs; %ld modes, %.2f to %.2f Hz "
                 "(Sturm count %d, %d shift windows, %.1f s)\n"
                 "max |K phi - w^2 M phi| / |K phi| = %.1e, max |Phi' M Phi - I| = %.1e\n",
@@ -94,6 +94,7 @@ void exportMatrices(const FeSystem& sys, const std::string& dir) {
 }
 
 void runBridgeModes(const Options& o) {
+    checkSeparateOutputs("--export-matrices", o.export_dir, "--vtk", o.vtk_dir);
     int type_line = 0;
     if (findBridgeFileKind(o.file, &type_line) == BridgeFileKind::FeModel && !o.output.empty())
         throw InputError(o.file, type_line, "-o needs rail lines, which a type = \"fe\" model does not "
@@ -101,7 +102,7 @@ void runBridgeModes(const Options& o) {
     ModeRequest r;
     r.count = o.modes;
     r.fmax_hz = o.fmax_hz;
-    if (r.count == 0 && r.fmax_hz == 0) r.count = 300;
+    if (r.count == 0 && r.fmax_hz == 0) r.count = kDefaultModeCount;
     const BridgeModesReport report = reportBridgeModes(o.file, r);
     if (report.solved && !o.export_dir.empty()) exportMatrices(report.solved->system, o.export_dir);
     if (report.modal && !o.output.empty()) writeBridge(*report.modal, o.output);

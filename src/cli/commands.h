@@ -42,13 +42,15 @@ CampaignPlan prepareCampaign(const Campaign& c);
 // threads (0: every core), with a progress line.
 std::vector<nlohmann::json> runCampaignCases(const CampaignPlan& plan, const std::string& dir, int threads);
 
-// The scenario at every speed from from_kmh to to_kmh by step_kmh (each
-// above 0 up to kMaxSpeed_kmh): a campaign of one train over one bridge,
-// its cases run on `threads` threads (0: every core) and kept in DIR/cases,
-// so that a sweep stopped halfway resumes. What sweep.json holds; a speed
-// that fails or diverges ends it with CommandFailed saying which.
-nlohmann::json runSweep(const Scenario& s, double from_kmh, double to_kmh, double step_kmh, const std::string& dir,
-                        int threads);
+// A sweep's speeds, from from_kmh to to_kmh by step_kmh (each above 0 up to
+// kMaxSpeed_kmh, at most kMaxSpeeds of them); CommandFailed (bad input) says
+// which is wrong.
+std::vector<double> planSweepSpeeds(double from_kmh, double to_kmh, double step_kmh);
+// The scenario at every speed (ascending): a campaign of one train over one
+// bridge, its cases run on `threads` threads (0: every core) and kept in
+// DIR/cases, so that a sweep stopped halfway resumes. What sweep.json holds;
+// a speed that fails or diverges ends it with CommandFailed saying which.
+nlohmann::json runSweep(const Scenario& s, const std::vector<double>& speeds, const std::string& dir, int threads);
 
 // The --solver option of run and sweep, checked against the solvers' names.
 void addSolverOption(CLI::App& cmd, std::string& solver);

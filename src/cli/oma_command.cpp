@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <sstream>
 
 namespace tb::cli {
@@ -34,9 +33,8 @@ SsiOptions readSsiOptions(const Options& o) {
     double lo = 0, hi = 0;
     if (!parseRange(o.orders, lo, hi) || lo != std::floor(lo) || hi != std::floor(hi) || lo < 2 || hi <= lo ||
         hi > kMaxModelOrder) {
-        std::cerr << "error: --orders '" << o.orders << "': expected MIN:MAX, integers with 2 <= MIN < MAX <= "
-                  << kMaxModelOrder << "\n";
-        throw CommandFailed{kExitBadInput};
+        throw CommandFailed{kExitBadInput, "--orders '" + o.orders + "': expected MIN:MAX, integers with 2 <= MIN < MAX <= " +
+                                               std::to_string(kMaxModelOrder)};
     }
     s.min_order = static_cast<int>(lo);
     s.max_order = static_cast<int>(hi);
@@ -85,14 +83,15 @@ void runOma(const Options& o) {
     for (std::string name; std::getline(names, name, ',');) settings.refs.push_back(name);
     settings.ssi = readSsiOptions(o);
     settings.decimate = o.decimate;
+    Identification id = identifyModes(rec.channels, selectSamples(rec, fs, o), fs, settings, o.records);
     ModalBridge bridge;
     if (!o.model.empty()) {
         ModeRequest request;
-        request.count = 300;
+        request.count = kDefaultModeCount;
         bridge = loadModalBridge(o.model, request, o.cache_dir);
+        matchModel(id, rec.channels, bridge);
     }
     const ModalBridge* model = o.model.empty() ? nullptr : &bridge;
-    const Identification id = identifyModes(rec.channels, selectSamples(rec, fs, o), fs, settings, o.records, model);
     OutputSet out(o.out_dir);
     writeJsonAtomically(out.getDir() + "/modes.json", "the identified modes",
                         describeIdentifiedModes(id, rec.channels, o.records, model), 1);

@@ -1,8 +1,11 @@
 #include "cli/option_checks.h"
 
+#include "cli/commands.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 namespace tb::cli {
@@ -54,6 +57,17 @@ bool parseRange(const std::string& text, double& lo, double& hi) {
     const size_t colon = text.find(':');
     return colon != std::string::npos && parseNumber(text.substr(0, colon), lo) &&
            parseNumber(text.substr(colon + 1), hi);
+}
+
+void checkSeparateOutputs(const std::string& option_a, const std::string& dir_a, const std::string& option_b,
+                          const std::string& dir_b) {
+    if (dir_a.empty() || dir_b.empty()) return;
+    std::error_code ec;  // a path that cannot be resolved is compared as written
+    const std::filesystem::path a = std::filesystem::weakly_canonical(dir_a, ec);
+    const std::filesystem::path b = std::filesystem::weakly_canonical(dir_b, ec);
+    if ((ec ? std::filesystem::path(dir_a).lexically_normal() == std::filesystem::path(dir_b).lexically_normal() : a == b))
+        throw CommandFailed{kExitBadInput, option_a + " and " + option_b + " name one directory, " + dir_a +
+                                               ": give each its own"};
 }
 
 }  // namespace tb::cli

@@ -16,6 +16,11 @@ CLI::Validator integerIn(long long lo, long long hi);
 // A path that is not empty (an empty one would name the root or the working directory).
 extern const CLI::Validator kNonEmptyPath;
 
+// CommandFailed (bad input) when two options name one output directory:
+// each writes a whole set there, and the second would replace the first.
+void checkSeparateOutputs(const std::string& option_a, const std::string& dir_a, const std::string& option_b,
+                          const std::string& dir_b);
+
 // "LO:HI" as two numbers, each a whole part of the text; false when it is not.
 bool parseRange(const std::string& text, double& lo, double& hi);
 

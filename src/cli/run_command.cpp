@@ -24,6 +24,7 @@ struct Options {
 };
 
 void run(const Options& o) {
+    checkSeparateOutputs("-o", o.output_dir, "--vtk", o.vtk_dir);
     Scenario s = readScenarioOrDefault(o.scenario);
     if (!o.solver.empty()) s.solver = *findNamed(kSolverNames, o.solver);  // checked by addSolverOption
     const Train train = readTrain(s.train_file);
@@ -77,11 +78,13 @@ void addRunCommand(CLI::App& app) {
                     "(ETR500Y at 288 km/h over the Sesia viaduct)");
     cmd->add_option("-o,--output", o->output_dir, "Output directory (default out)")->check(kNonEmptyPath);
     addSolverOption(*cmd, o->solver);
-    cmd->add_option("--vtk", o->vtk_dir,
-                    "Also write DIR/run.pvd for ParaView: the rails deformed and the wheels over time")
-        ->check(kNonEmptyPath);
+    CLI::Option* vtk = cmd->add_option("--vtk", o->vtk_dir,
+                                       "Also write DIR/run.pvd for ParaView: the rails deformed, the wheels and "
+                                       "the bodies over time")
+                           ->check(kNonEmptyPath);
     cmd->add_option("--vtk-rate", o->vtk_rate_hz, "Frames per second of --vtk (default 50; at most the output rate)")
-        ->check(numberIn(0, 1e4, true));
+        ->check(numberIn(0, 1e4, true))
+        ->needs(vtk);
     cmd->callback([o] { run(*o); });
 }
 

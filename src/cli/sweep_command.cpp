@@ -26,11 +26,12 @@ struct Options {
 void sweep(const Options& o) {
     Scenario s = readScenarioOrDefault(o.scenario);
     if (!o.solver.empty()) s.solver = *findNamed(kSolverNames, o.solver);  // checked by addSolverOption
+    const std::vector<double> speeds = planSweepSpeeds(o.from_kmh, o.to_kmh, o.step_kmh);
     std::cerr << "trainbridge sweep: " << s.file << "\n  " << s.train_file << " over " << s.bridge_file << ", "
-              << getSolverName(s.solver) << " solver, speeds from " << o.from_kmh << " to " << o.to_kmh << " km/h by "
-              << o.step_kmh << "\n";
+              << getSolverName(s.solver) << " solver, " << speeds.size() << " speeds from " << speeds.front() << " to "
+              << speeds.back() << " km/h\n";
     std::cerr << "  track: " << describeIrregularity(s.irregularity) << "\n";
-    const nlohmann::json j = runSweep(s, o.from_kmh, o.to_kmh, o.step_kmh, o.output_dir, o.threads);
+    const nlohmann::json j = runSweep(s, speeds, o.output_dir, o.threads);
     OutputSet out(o.output_dir);
     writeSweepOutputs(j, out.getDir());
     out.commit();
@@ -47,8 +48,7 @@ void sweep(const Options& o) {
 
 }  // namespace
 
-nlohmann::json runSweep(const Scenario& s, double from_kmh, double to_kmh, double step_kmh, const std::string& dir,
-                        int threads) {
+std::vector<double> planSweepSpeeds(double from_kmh, double to_kmh, double step_kmh) {
     for (const auto& [name, v] : {std::pair{"from_kmh", from_kmh}, {"to_kmh", to_kmh}, {"step_kmh", step_kmh}})
         if (!(v > 0 && v <= kMaxSpeed_kmh))
             throw CommandFailed{kExitBadInput, std::string(name) + " " + formatNumber(v) +
@@ -61,7 +61,10 @@ nlohmann::json runSweep(const Scenario& s, double from_kmh, double to_kmh, doubl
     if (count > kMaxSpeeds)
         throw CommandFailed{kExitBadInput, std::to_string(static_cast<long>(count)) + " speeds; at most " +
                                                std::to_string(kMaxSpeeds)};
-    const std::vector<double> speeds = makeSpeeds(from_kmh, to_kmh, step_kmh);
+    return makeSpeeds(from_kmh, to_kmh, step_kmh);
+}
+
+nlohmann::json runSweep(const Scenario& s, const std::vector<double>& speeds, const std::string& dir, int threads) {
     const CampaignPlan plan = prepareCampaign(makeSweepCampaign(s, speeds));
     const std::vector<nlohmann::json> records = runCampaignCases(plan, dir, threads);
     std::vector<nlohmann::json> summaries;
@@ -83,7 +86,7 @@ nlohmann::json runSweep(const Scenario& s, double from_kmh, double to_kmh, doubl
     const ModalBridge& bridge = plan.bridges.front().modal;
     const double l0 = findRegularSpacing(train);
     return summariseSweep(summaries, point, bridge, l0,
-                          findCriticalSpeeds(l0, bridge, kmhToMs(from_kmh), kmhToMs(speeds.back())));
+                          findCriticalSpeeds(l0, bridge, kmhToMs(speeds.front()), kmhToMs(speeds.back())));
 }
 
 void addSweepCommand(CLI::App& app) {

@@ -26,7 +26,7 @@ std::vector<int> findReferenceChannels(const std::vector<std::string>& channels,
 }  // namespace
 
 Identification identifyModes(const std::vector<std::string>& channels, const Eigen::MatrixXd& data, double fs_hz,
-                             const OmaSettings& settings, const std::string& source, const ModalBridge* model) {
+                             const OmaSettings& settings, const std::string& source) {
     const std::vector<int> refs = findReferenceChannels(channels, settings.refs, source);
     if (settings.decimate < 1 || settings.decimate > kMaxDecimation)
         throw InputError(source, 0, "--decimate: expected 1 to " + std::to_string(kMaxDecimation));
@@ -46,9 +46,12 @@ Identification identifyModes(const std::vector<std::string>& channels, const Eig
         throw InputError(source, 0, e.what());
     }
     id.modes = selectModes(id.result, id.criteria);
-    id.matches = model ? findModelMatches(id.modes, model->frequency_hz, getModelShapesAt(*model, channels))
-                       : std::vector<ModelMatch>(id.modes.size());
+    id.matches.resize(id.modes.size());
     return id;
+}
+
+void matchModel(Identification& id, const std::vector<std::string>& channels, const ModalBridge& model) {
+    id.matches = findModelMatches(id.modes, model.frequency_hz, getModelShapesAt(model, channels));
 }
 
 nlohmann::json describeIdentifiedModes(const Identification& id, const std::vector<std::string>& channels,

@@ -34,15 +34,16 @@ struct Identification {
     SsiResult result;
     StabilityCriteria criteria;
     std::vector<IdentifiedMode> modes;
-    std::vector<ModelMatch> matches;  // per mode; mode -1 without a model
+    std::vector<ModelMatch> matches;  // per mode; mode -1 until matched with a model
 };
 
 // data: channels x samples at fs_hz. InputError naming `source` for a
 // reference that is no channel or is given twice, no reference, settings
 // beyond the limits above, and settings SSI cannot use on these records.
-// `model`, when given, is what the modes are matched with.
 Identification identifyModes(const std::vector<std::string>& channels, const Eigen::MatrixXd& data, double fs_hz,
-                             const OmaSettings& settings, const std::string& source, const ModalBridge* model);
+                             const OmaSettings& settings, const std::string& source);
+// Each identified mode's match among the model's modes (MAC at the channels).
+void matchModel(Identification& id, const std::vector<std::string>& channels, const ModalBridge& model);
 
 // modes.json: {"records": source, "fs_hz", "modes": [{"frequency_hz",
 // "damping_ratio", "mpc", "stable_poles", "shape": {channel: [re, im]},

@@ -1,7 +1,6 @@
 #include "output/mode_shape_files.h"
 
 #include "bridge/bridge_loader.h"
-#include "common/units.h"
 #include "io/atomic_file.h"
 
 #include <cstdio>
@@ -47,30 +46,34 @@ VtkGrid makeFeModeGrid(const ViaductModes& m, double damping_ratio) {
     g.cell_data.push_back({"element_kind", 1, Eigen::Map<const Eigen::RowVectorXd>(kinds.data(), kinds.size())});
     g.field_strings.push_back({"element_kinds", kElementKinds});
 
-    // Every node's six dofs from the independent ones; the translations drawn.
-    const Eigen::MatrixXd full = m.system.T * m.solution.shapes;
+    // Every node's six dofs from the independent ones, a mode at a time; the translations drawn.
     const int nodes = static_cast<int>(fe.nodes_m.size());
-    for (int k = 0; k < full.cols(); ++k) {
+    for (int k = 0; k < m.solution.shapes.cols(); ++k) {
+        const Eigen::VectorXd full = m.system.T * m.solution.shapes.col(k);
         Eigen::MatrixXd u(3, nodes);
-        for (int n = 0; n < nodes; ++n) u.col(n) = full.col(k).segment<3>(6 * n);
+        for (int n = 0; n < nodes; ++n) u.col(n) = full.segment<3>(6 * n);
         g.point_data.push_back({getModeArrayName(k), 3, std::move(u)});
     }
     std::vector<std::string> descriptions;
     for (const ViaductModeShape& s : m.shapes) descriptions.push_back(s.description);
-    const Eigen::VectorXd f = m.solution.omega2.cwiseSqrt() / kTwoPi;
+    const Eigen::VectorXd f = m.solution.calcFrequencies_hz();
     addModeFields(g, f, Eigen::VectorXd::Constant(f.size(), damping_ratio), descriptions);
     return g;
 }
 
-VtkGrid makeRailLineModeGrid(const ModalBridge& b) {
-    VtkGrid g;
-    std::vector<std::string> names;
+void addRailLines(VtkGrid& g, const ModalBridge& b) {
     for (const RailLine& l : b.rail_lines) {
         VtkGrid::Cell line{VtkCell::PolyLine, {}};
         for (double x : l.x_m) line.points.push_back(g.addPoint({x, l.y_m, 0}));
         g.cells.push_back(std::move(line));
-        names.push_back(l.name);
     }
+}
+
+VtkGrid makeRailLineModeGrid(const ModalBridge& b) {
+    VtkGrid g;
+    addRailLines(g, b);
+    std::vector<std::string> names;
+    for (const RailLine& l : b.rail_lines) names.push_back(l.name);
     for (int k = 0; k < b.getModeCount(); ++k) {
         Eigen::MatrixXd u = Eigen::MatrixXd::Zero(3, g.points.size());
         int p = 0;

@@ -16,6 +16,9 @@
 
 namespace tb {
 
+// The bridge's rail lines into g: a polyline each, at rail level (z = 0).
+void addRailLines(VtkGrid& g, const ModalBridge& b);
+
 VtkGrid makeFeModeGrid(const ViaductModes& m, double damping_ratio);
 VtkGrid makeRailLineModeGrid(const ModalBridge& b);
 

@@ -7,7 +7,6 @@
 #include "bridge/modal_table.h"
 #include "bridge/mode_checks.h"
 #include "bridge/viaduct_table1.h"
-#include "common/units.h"
 
 #include <chrono>
 
@@ -79,10 +78,10 @@ nlohmann::json describeModalBridge(const ModalBridge& b) {
     return j;
 }
 
-nlohmann::json summariseViaductModes(const ViaductModes& m, double damping_ratio, double wall_time_s) {
+nlohmann::json summariseViaductModes(const ViaductModes& m, double damping_ratio) {
     const ViaductModel& v = m.model;
     const FeSystem& sys = m.system;
-    const Eigen::VectorXd f = m.solution.omega2.cwiseSqrt() / kTwoPi;
+    const Eigen::VectorXd f = m.solution.calcFrequencies_hz();
     nlohmann::json j;
     j["bridge"] = v.name;
     j["dofs"] = sys.K.rows();
@@ -91,7 +90,6 @@ nlohmann::json summariseViaductModes(const ViaductModes& m, double damping_ratio
     j["windows"] = m.solution.windows;
     j["max_relative_residual"] = calcMaxRelativeResidual(sys.K, sys.M, m.solution.omega2, m.solution.shapes);
     j["max_orthonormality_error"] = calcMaxOrthonormalityError(sys.M, m.solution.shapes);
-    j["wall_time_s"] = wall_time_s;
     j["modes"] = nlohmann::json::array();
     for (int i = 0; i < f.size(); ++i)
         j["modes"].push_back(
@@ -117,8 +115,8 @@ BridgeModesReport reportBridgeModes(const std::string& path, const ModeRequest& 
     BridgeModesReport r;
     r.solved = solveViaductModes(readBridgeModel(path, kind), request);
     const ViaductModes& m = *r.solved;
-    r.summary = summariseViaductModes(
-        m, kDefaultDampingRatio, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    r.summary = summariseViaductModes(m, kDefaultDampingRatio);
+    r.summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (kind == BridgeFileKind::CompositeViaduct) r.modal = makeModalBridge(m, kDefaultDampingRatio);
     return r;
 }

@@ -25,9 +25,10 @@ nlohmann::json describeModalBridge(const ModalBridge& bridge);
 // A solved FE model, with the proof of the solve (the largest relative
 // residual |K phi - w^2 M phi| / |K phi| and M-orthonormality error):
 // {"bridge", "dofs", "span_mass_t" (with spans), "sturm_count", "windows",
-// "max_relative_residual", "max_orthonormality_error", "wall_time_s",
-// "modes", and "paper_table1" (several spans) or "paper_table4" (one span)}.
-nlohmann::json summariseViaductModes(const ViaductModes& m, double damping_ratio, double wall_time_s);
+// "max_relative_residual", "max_orthonormality_error", "modes", and
+// "paper_table1" (several spans) or "paper_table4" (one span)};
+// reportBridgeModes adds the "wall_time_s" of the solve and its checks.
+nlohmann::json summariseViaductModes(const ViaductModes& m, double damping_ratio);
 
 // What bridge-modes reports on a bridge file of any kind: read (a modal file
 // or table, a closed form) or solved (a viaduct or a type = "fe" model, whose

@@ -1,13 +1,13 @@
 #include "output/run_vtk_files.h"
 
 #include "io/atomic_file.h"
+#include "output/mode_shape_files.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 namespace tb {
-
 namespace {
 
 enum Part { kRail, kWheel, kBody };
@@ -18,22 +18,20 @@ const std::vector<std::string> kParts = {"rail", "wheel", "body"};
 VtkGrid makeRunFrame(const Results& r, const ModalBridge& b, const Train& train, const TrainLayout& layout,
                      const TrainPlacement& p, int k) {
     VtkGrid g;
-    std::vector<Eigen::Vector3d> u;
-    std::vector<double> parts;
+    addRailLines(g, b);
     const Eigen::VectorXd q = r.q.row(k).transpose();
+    std::vector<Eigen::Vector3d> u;
+    std::vector<double> parts(g.cells.size(), kRail);
     for (const RailLine& l : b.rail_lines) {
-        VtkGrid::Cell line{VtkCell::PolyLine, {}};
         const Eigen::VectorXd vertical = l.vertical_m * q, lateral = l.lateral_m * q;
-        for (size_t n = 0; n < l.x_m.size(); ++n) {
-            line.points.push_back(g.addPoint({l.x_m[n], l.y_m, 0}));
-            u.push_back({0, lateral[n], vertical[n]});
-        }
-        g.cells.push_back(std::move(line));
-        parts.push_back(kRail);
+        for (size_t n = 0; n < l.x_m.size(); ++n) u.push_back({0, lateral[n], vertical[n]});
     }
+    // The train's lateral positions are the track's (y about its centreline).
+    const auto [left, right] = b.findTrackRails(p.track);
+    const double centre_m = left < 0 ? 0 : 0.5 * (b.getRailLine(left).y_m + b.getRailLine(right).y_m);
     for (const TrainWheel& w : layout.wheels) {
         const double x = p.findX(w.x_ref_m, r.time_s[k]);
-        g.cells.push_back({VtkCell::Vertex, {g.addPoint({x, w.y_m, 0})}});
+        g.cells.push_back({VtkCell::Vertex, {g.addPoint({x, centre_m + w.y_m, 0})}});
         parts.push_back(kWheel);
         u.push_back({0, b.calcLateralShapesAt(w.rail_line, x).dot(q), b.calcVerticalShapesAt(w.rail_line, x).dot(q)});
     }
@@ -41,7 +39,7 @@ VtkGrid makeRunFrame(const Results& r, const ModalBridge& b, const Train& train,
         for (const RigidBodySpec& body : train.types[train.vehicles[v].type].spec.bodies) {
             if (body.is_wheelset) continue;
             const double x = p.findX(layout.vehicle_origin_m[v] + body.com_m.x(), r.time_s[k]);
-            g.cells.push_back({VtkCell::Vertex, {g.addPoint({x, body.com_m.y(), body.com_m.z()})}});
+            g.cells.push_back({VtkCell::Vertex, {g.addPoint({x, centre_m + body.com_m.y(), body.com_m.z()})}});
             parts.push_back(kBody);
             u.push_back(Eigen::Vector3d::Zero());
         }
@@ -56,12 +54,14 @@ VtkGrid makeRunFrame(const Results& r, const ModalBridge& b, const Train& train,
 
 void writeRunVtkFiles(const Results& r, const ModalBridge& b, const Train& train, const TrainLayout& layout,
                       const TrainPlacement& p, double rate_hz, const std::string& dir) {
-    const int stride = std::max(1, static_cast<int>(std::lround(r.output_rate_hz / rate_hz)));
+    // Samples per frame, at least one and at most the run's (one frame, at t = 0).
+    const double samples = static_cast<double>(r.time_s.size());
+    const long stride = static_cast<long>(std::clamp(std::round(r.output_rate_hz / rate_hz), 1.0, std::max(samples, 1.0)));
     std::vector<std::pair<double, std::string>> steps;
-    for (int k = 0; k < r.time_s.size(); k += stride) {
+    for (long k = 0; k < r.time_s.size(); k += stride) {
         char name[32];
         std::snprintf(name, sizeof name, "run_%05d.vtu", static_cast<int>(steps.size()));
-        const VtkGrid g = makeRunFrame(r, b, train, layout, p, k);
+        const VtkGrid g = makeRunFrame(r, b, train, layout, p, static_cast<int>(k));
         writeFileAtomically(dir + "/" + name, "a frame of the run (VTK)", [&](std::ostream& out) { writeVtu(out, g); });
         steps.push_back({r.time_s[k], name});
     }

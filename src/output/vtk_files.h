@@ -1,7 +1,9 @@
 // VTK XML files, which ParaView and VTK's readers open: an unstructured grid
-// (.vtu) and a collection of them over time (.pvd). Arrays are Float64 or
-// Int32, base64-encoded inline, so that the file stays valid XML and holds
-// every double as computed. The format: VTK's "VTK File Formats" (XML).
+// (.vtu) and a collection of them over time (.pvd). Points and data are
+// Float64, the cells Int64 (connectivity, offsets) and UInt8 (types), all
+// base64-encoded inline, so that the file stays valid XML and holds every
+// double as computed; field data is ASCII. The format: VTK's "VTK File
+// Formats" (XML).
 #pragma once
 
 #include <Eigen/Core>

@@ -45,6 +45,24 @@ std::string findPath(const py::object& path) {
     return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
 }
 
+// An integer argument from lo to hi; InputError naming it otherwise.
+int findInteger(const py::object& v, const char* name, int lo, int hi) {
+    if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__index__"))
+        throw InputError(name, 0, py::repr(v).cast<std::string>() + ": expected an integer");
+    const py::int_ i(py::reinterpret_borrow<py::object>(v));
+    if (i < py::int_(lo) || py::int_(hi) < i)
+        throw InputError(name, 0, py::repr(i).cast<std::string>() + ": expected an integer from " + std::to_string(lo) +
+                                      " to " + std::to_string(hi));
+    return i.cast<int>();
+}
+
+// A number argument; InputError naming it when it is none.
+double findNumber(const py::object& v, const char* name) {
+    if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__float__"))
+        throw InputError(name, 0, py::repr(v).cast<std::string>() + ": expected a number");
+    return py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
+}
+
 // The solver named, or the scenario's own when the name is None.
 SolverKind findSolver(const Scenario& s, const py::object& name) {
     if (name.is_none()) return s.solver;
@@ -95,7 +113,8 @@ py::dict toPython(const Run& run) {
 py::dict describeShapes(const ModalBridge& b) {
     py::dict lines, outputs;
     for (const RailLine& l : b.rail_lines)
-        lines[py::str(l.name)] = py::dict(py::arg("y_m") = l.y_m, py::arg("x_m") = l.x_m,
+        lines[py::str(l.name)] = py::dict(py::arg("y_m") = l.y_m,
+                                          py::arg("x_m") = Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(l.x_m.data(), l.x_m.size())),
                                           py::arg("vertical_m") = l.vertical_m, py::arg("lateral_m") = l.lateral_m);
     for (const RecoveryRow& o : b.outputs)
         outputs[py::str(o.name)] = py::dict(py::arg("quantity") = o.quantity, py::arg("unit") = o.unit,
@@ -144,7 +163,8 @@ py::object sweep(const py::object& scenario, double from_kmh, double to_kmh, dou
         return 0;
     });
     return python::toPython(callReleased([&] {
-        if (!dir.empty()) return cli::runSweep(source.scenario, from_kmh, to_kmh, step_kmh, dir, jobs);
+        const std::vector<double> speeds = cli::planSweepSpeeds(from_kmh, to_kmh, step_kmh);
+        if (!dir.empty()) return cli::runSweep(source.scenario, speeds, dir, jobs);
         // Cases kept only for the call: a directory of its own, removed however it ends.
         std::string temporary = (std::filesystem::temp_directory_path() / "trainbridge-sweep-XXXXXX").string();
         if (!mkdtemp(temporary.data()))
@@ -156,7 +176,7 @@ py::object sweep(const py::object& scenario, double from_kmh, double to_kmh, dou
                 std::filesystem::remove_all(path, ec);
             }
         } remove{temporary};
-        return cli::runSweep(source.scenario, from_kmh, to_kmh, step_kmh, temporary, jobs);
+        return cli::runSweep(source.scenario, speeds, temporary, jobs);
     }));
 }
 
@@ -188,14 +208,15 @@ py::dict oma(const py::object& records, const std::vector<std::string>& refs, do
         nlohmann::json modes, stabilisation;
     };
     const Identified id = callReleased([&] {
+        Identification i = identifyModes(rec.channels, rec.data, fs_hz, settings, kArrayRecords);
         ModalBridge bridge;
         if (!model_path.empty()) {
             ModeRequest request;
-            request.count = 300;  // as `oma --model`
+            request.count = kDefaultModeCount;  // as `oma --model`
             bridge = loadModalBridge(model_path, request, cache);
+            matchModel(i, rec.channels, bridge);
         }
         const ModalBridge* matched = model_path.empty() ? nullptr : &bridge;
-        const Identification i = identifyModes(rec.channels, rec.data, fs_hz, settings, kArrayRecords, matched);
         return Identified{describeIdentifiedModes(i, rec.channels, kArrayRecords, matched), describeStabilisation(i)};
     });
     return py::dict(py::arg("modes") = python::toPython(id.modes),
@@ -233,19 +254,14 @@ py::dict bridgeModes(const py::object& model, const py::object& modes, const py:
     ModeRequest request;
     callGuarded([&] {
         if (!modes.is_none() && !fmax_hz.is_none()) throw InputError("bridge_modes", 0, "give either modes or fmax_hz, not both");
-        if (!modes.is_none()) {
-            request.count = modes.cast<int>();
-            if (request.count < 1 || request.count > kMaxModeCount)
-                throw InputError("modes", 0, std::to_string(request.count) + ": expected an integer from 1 to " +
-                                                 std::to_string(kMaxModeCount));
-        }
+        if (!modes.is_none()) request.count = findInteger(modes, "modes", 1, kMaxModeCount);
         if (!fmax_hz.is_none()) {
-            request.fmax_hz = fmax_hz.cast<double>();
+            request.fmax_hz = findNumber(fmax_hz, "fmax_hz");
             if (!(request.fmax_hz > 0 && request.fmax_hz <= kMaxModeFrequency_hz))
                 throw InputError("fmax_hz", 0, formatNumber(request.fmax_hz) + ": expected a frequency above 0 up to " +
                                                    formatNumber(kMaxModeFrequency_hz) + " Hz");
         }
-        if (request.count == 0 && request.fmax_hz == 0) request.count = 300;  // as the command line
+        if (request.count == 0 && request.fmax_hz == 0) request.count = kDefaultModeCount;
         return 0;
     });
     const BridgeModesReport report = callReleased([&] { return reportBridgeModes(path, request); });

@@ -123,7 +123,12 @@ ArrayRecords toRecords(const py::object& records, const py::object& channels, co
         const auto a = py::array_t<double, py::array::forcecast>::ensure(records);
         if (!a || a.ndim() != 2) throw InputError(source, 0, "expected a dict of 1-D arrays or a 2-D array (samples x channels)");
         if (channels.is_none()) throw InputError(source, 0, "channels: a 2-D array needs its columns' names");
-        out.channels = channels.cast<std::vector<std::string>>();
+        try {
+            if (py::isinstance<py::str>(channels)) throw py::cast_error();
+            out.channels = channels.cast<std::vector<std::string>>();
+        } catch (const py::cast_error&) {
+            throw InputError(source, 0, "channels: expected a list of names");
+        }
         if (static_cast<py::ssize_t>(out.channels.size()) != a.shape(1))
             throw InputError(source, 0, std::to_string(out.channels.size()) + " channel names for " +
                                             std::to_string(a.shape(1)) + " columns");

@@ -66,7 +66,8 @@ def test_a_bad_vehicle_raises_the_command_lines_message():
     assert str(e.value) == cli_error("vehicle-modes", bad)
 
 
-@pytest.mark.parametrize("kwargs", [{"modes": 0}, {"modes": 10**6}, {"fmax_hz": -1.0}, {"modes": 3, "fmax_hz": 20.0}])
+@pytest.mark.parametrize("kwargs", [{"modes": 0}, {"modes": 10**6}, {"modes": 10**20}, {"modes": 2.5}, {"fmax_hz": -1.0},
+                                    {"fmax_hz": "20"}, {"modes": 3, "fmax_hz": 20.0}])
 def test_a_mode_request_out_of_range_raises_input_error(kwargs):
     beam = SOURCE / "bridge" / "verification" / "simply_supported_beam.toml"
     with pytest.raises(trainbridge.InputError):

@@ -71,6 +71,11 @@ def test_bad_records_raise_input_error(records, message):
         trainbridge.oma(records, refs=["x"], fs_hz=50)
 
 
+def test_channels_that_are_no_list_of_names_raise_input_error():
+    with pytest.raises(trainbridge.InputError, match="list of names"):
+        trainbridge.oma(np.zeros((100, 3)), channels="abc", refs=["a"], fs_hz=50)
+
+
 def write_sines(path, fs, duration_s, columns):
     t = np.arange(0, duration_s, 1 / fs)
     table = np.column_stack([t] + [a * np.sin(2 * math.pi * f * t) for _, a, f in columns])

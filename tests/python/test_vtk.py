@@ -10,6 +10,8 @@ import pytest
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
+import trainbridge
+
 from conftest import SOURCE, TESTDATA, read_json, run_cli
 
 # Each element kind's VTK cell (line, quad, hexahedron, vertex), in the order the file's are drawn.
@@ -149,3 +151,39 @@ def _read_columns(path):
         rows = list(csv.reader(f))
     values = np.array(rows[1:], dtype=float)
     return rows[0], [values[:, k] for k in range(values.shape[1])]
+
+
+def test_a_runs_wheels_stand_on_their_tracks_rails(tmp_path):
+    # The quarter car on track 2 of the span model: its wheels are drawn on that track's two rails.
+    scenario = tmp_path / "track2.toml"
+    scenario.write_text(f'''train = "{TESTDATA / "coupling" / "quarter_car_train.toml"}"
+bridge = "{SOURCE / "bridge" / "sesia" / "span2-beam.toml"}"
+speed_kmh = 100
+modes = 8
+track = 2
+approach_m = 2
+free_vibration_s = 0.1
+cache_dir = "{tmp_path / "cache"}"
+[output]
+points = ["2B08Z"]
+strains = []
+studs = []
+''')
+    run_cli("run", scenario, "-o", tmp_path / "out", "--vtk", tmp_path / "vtk", "--vtk-rate", 5)
+    grid = read_vtu(tmp_path / "vtk" / "run_00001.vtu")
+    points = vtk_to_numpy(grid.GetPoints().GetData())
+    parts = field_strings(grid, "parts")
+    part = [parts[int(p)] for p in vtk_to_numpy(grid.GetCellData().GetArray("part"))]
+    modal = trainbridge.bridge_modes(SOURCE / "bridge" / "sesia" / "span2-beam.toml", modes=8)
+    rails = modal["shapes"]["rail_lines"]
+    wheel_y = sorted(points[grid.GetCell(c).GetPointId(0), 1] for c in range(len(part)) if part[c] == "wheel")
+    assert wheel_y == pytest.approx(sorted([rails["track2_right"]["y_m"], rails["track2_left"]["y_m"]]), abs=1e-12)
+    (body,) = [c for c in range(len(part)) if part[c] == "body"]
+    assert points[grid.GetCell(body).GetPointId(0), 1] == pytest.approx(sum(wheel_y) / 2, abs=1e-12)
+
+
+@pytest.mark.parametrize("args", [["-o", "{d}", "--vtk", "{d}"], ["-o", "{d}/a", "--vtk-rate", "10"]])
+def test_vtk_options_that_cannot_hold_are_bad_input(quarter_car, tmp_path, args):
+    code, _, err = run_cli("run", quarter_car, *[a.format(d=tmp_path) for a in args], check=False)
+    assert code == 2, err
+    assert "error: " in err

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Mode shapes at the deck's sensors, in the manner of the study's Figs. 8-9:
-each mode's vertical displacement at the sensors SGNNZ (span S, girder A, B
-or C, section NN of 15, bearing to bearing) drawn as a wireframe over the
-spans it moves, each mode scaled to its largest value.
+each mode's vertical displacement at the sensors SGNNZ (span S, 1 to 9,
+girder A, B or C, section NN of 15, bearing to bearing: the study's names)
+drawn as a wireframe over the spans it moves, each mode scaled to its
+largest value.
 
 usage: mode_shapes.py MODAL.json [OUT.png] [--modes 1,2,3,4] [--spans 1-3]
 MODAL.json is the modal file of bridge-modes -o. Needs Debian's
