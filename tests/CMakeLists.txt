@@ -127,7 +127,7 @@ if(TRAINBRIDGE_PYTHON)
   foreach(area scenario run modes threads vtk signal)
     # Each file its own temporary folder: pytest's shared one is cleaned by whichever process starts.
     add_test(NAME python.${area} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
-      --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest/${area} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${area}.py)
+      --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${area} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${area}.py)
     set(label slow)
     if(area STREQUAL "modes")
       set(label fast)
