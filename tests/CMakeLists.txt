@@ -118,11 +118,15 @@ add_subdirectory(fuzz)
 if(TRAINBRIDGE_PYTHON)
   set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRAINBRIDGE_BINARY=$<TARGET_FILE:trainbridge>;TRAINBRIDGE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   # Under the sanitizers the module needs ASan's runtime loaded before the
-  # interpreter's own allocations; the interpreter's leaks are not ours.
+  # interpreter's own allocations, and libstdc++ with it (ASan intercepts
+  # __cxa_throw only if it is there when ASan starts: the interpreter is C);
+  # the interpreter's leaks are not ours.
   if(TRAINBRIDGE_SANITIZE)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
       OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND python_env "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+      OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_env "LD_PRELOAD=${asan_runtime}:${cxx_runtime}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
   foreach(area scenario run modes threads vtk signal)
     # Each file its own temporary folder: pytest's shared one is cleaned by whichever process starts.
