@@ -15,6 +15,8 @@ namespace tb {
 
 // The damping ratio given to every mode of a solved model (the study's 2.5%).
 constexpr double kDefaultDampingRatio = 0.025;
+// Where solved modes are cached when an input names no cache.
+constexpr const char* kDefaultCacheDir = "out/cache";
 
 ModalBridge loadModalBridge(const std::string& path, const ModeRequest& request,
                             const std::string& cache_dir, bool* rebuilt = nullptr);

@@ -17,7 +17,7 @@ namespace {
 
 struct Options {
     std::string bridge = "bridge/sesia/sesia.toml", channels, output = "out/ambient.csv";
-    std::string cache_dir = "out/cache";
+    std::string cache_dir = kDefaultCacheDir;
     double duration_s = 0, fs_hz = 0, noise = 0.05;
     int modes = kDefaultModeCount;
     unsigned seed = 1;
@@ -81,7 +81,7 @@ void addAmbientCommand(CLI::App& app) {
     cmd->add_option("--noise", o->noise, "Measurement noise, as a share of each channel's RMS")->check(numberIn(0, 10));
     cmd->add_option("--seed", o->seed, "Random seed")->check(integerIn(0, 4294967295LL));
     cmd->add_option("--modes", o->modes, "Modes of a solved bridge (default 300)")->check(integerIn(1, kMaxModeCount));
-    cmd->add_option("--cache", o->cache_dir, "Modal cache directory (default out/cache)")->check(kNonEmptyPath);
+    cmd->add_option("--cache", o->cache_dir, std::string("Modal cache directory (default ") + kDefaultCacheDir + ")")->check(kNonEmptyPath);
     cmd->add_option("-o,--output", o->output, "Records file (default out/ambient.csv)")->check(kNonEmptyPath);
     cmd->callback([o] { runAmbient(*o); });
 }

@@ -213,7 +213,7 @@ void addCampaignCommand(CLI::App& app) {
                     "kept in DIR/cases and reused when the campaign runs again")
         ->check(kNonEmptyPath);
     cmd->add_option("-j,--jobs", o->threads, "Cases run at once (default: every core; under mpirun, one per rank)")
-        ->check(CLI::Range(1, 1024));
+        ->check(CLI::Range(1, kMaxJobs));
     cmd->callback([o] { runCampaignCommand(*o); });
 }
 

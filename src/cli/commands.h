@@ -36,6 +36,9 @@ void addCampaignCommand(CLI::App& app);
 Results runScenarioSolver(const Scenario& s, SolverKind solver, const Train& train,
                           const ModalBridge& bridge, const char* command);
 
+// The most cases a campaign or sweep runs at once (-j, Python's jobs).
+inline constexpr int kMaxJobs = 1024;
+
 // A campaign's bridges loaded and its cases listed, with a line per bridge.
 CampaignPlan prepareCampaign(const Campaign& c);
 // Every case's record, those missing from DIR/cases run on `threads`

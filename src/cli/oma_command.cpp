@@ -21,7 +21,7 @@ namespace {
 
 struct Options {
     std::string records, refs, orders = "2:80", out_dir = "out/oma";
-    std::string model, cache_dir = "out/cache";  // a bridge to compare the modes with (MAC)
+    std::string model, cache_dir = kDefaultCacheDir;  // a bridge to compare the modes with (MAC)
     double fs_hz = 0;
     int block_rows = 0;
     double from_s = -1, to_s = -1;  // a window of the records, on their time axis
@@ -118,7 +118,7 @@ void addOmaCommand(CLI::App& app) {
         ->check(integerIn(1, kMaxDecimation));
     cmd->add_option("-o,--output", o->out_dir, "Output directory (default out/oma)")->check(kNonEmptyPath);
     cmd->add_option("--model", o->model, "Bridge whose modes the identified ones are compared with (MAC)");
-    cmd->add_option("--cache", o->cache_dir, "Modal cache directory (default out/cache)")->check(kNonEmptyPath);
+    cmd->add_option("--cache", o->cache_dir, std::string("Modal cache directory (default ") + kDefaultCacheDir + ")")->check(kNonEmptyPath);
     cmd->callback([o] { runOma(*o); });
 }
 

@@ -102,7 +102,7 @@ void addSweepCommand(CLI::App& app) {
     cmd->add_option("-j,--jobs", o->threads,
                     "Speeds run at once (default: every core); finished speeds are kept "
                     "in DIR/cases and reused by the same sweep")
-        ->check(CLI::Range(1, 1024));
+        ->check(CLI::Range(1, kMaxJobs));
     cmd->add_option("-o,--output", o->output_dir, "Output directory (default out/sweep)")->check(kNonEmptyPath);
     cmd->callback([o] { sweep(*o); });
 }

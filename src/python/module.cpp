@@ -159,8 +159,8 @@ py::object sweep(const py::object& scenario, double from_kmh, double to_kmh, dou
     source.scenario.solver = callGuarded([&] { return findSolver(source.scenario, solver); });
     const std::string dir = cases_dir.is_none() ? std::string() : callGuarded([&] { return findPath(cases_dir); });
     callGuarded([&] {
-        if (jobs < 0 || jobs > 1024) throw InputError("jobs", 0, std::to_string(jobs) + ": expected 0 (every core) to 1024");
-        return 0;
+        if (jobs < 0 || jobs > cli::kMaxJobs)
+            throw InputError("jobs", 0, std::to_string(jobs) + ": expected 0 (every core) to " + std::to_string(cli::kMaxJobs));
     });
     return python::toPython(callReleased([&] {
         const std::vector<double> speeds = cli::planSweepSpeeds(from_kmh, to_kmh, step_kmh);
@@ -262,7 +262,6 @@ py::dict bridgeModes(const py::object& model, const py::object& modes, const py:
                                                    formatNumber(kMaxModeFrequency_hz) + " Hz");
         }
         if (request.count == 0 && request.fmax_hz == 0) request.count = kDefaultModeCount;
-        return 0;
     });
     const BridgeModesReport report = callReleased([&] { return reportBridgeModes(path, request); });
     py::dict d = python::toPython(report.summary);
@@ -329,7 +328,7 @@ PYBIND11_MODULE(trainbridge, m) {
           "cases_dir/cases when one is given, so that the same sweep resumes");
     m.def("oma", &oma, py::arg("records"), py::arg("refs"), py::arg("fs_hz"), py::arg("channels") = py::none(),
           py::arg("orders") = std::pair<int, int>{2, 80}, py::arg("block_rows") = 0, py::arg("decimate") = 1,
-          py::arg("model") = py::none(), py::arg("cache_dir") = "out/cache",
+          py::arg("model") = py::none(), py::arg("cache_dir") = tb::kDefaultCacheDir,
           "Covariance SSI of records (a dict {channel: array}, or a 2-D array samples x channels with "
           "`channels`) at fs_hz, as `oma` runs it: {modes (as modes.json), stabilisation (as "
           "stabilisation.json)}; with a model (a bridge file), each mode's match (MAC)");

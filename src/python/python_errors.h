@@ -19,7 +19,7 @@ namespace tb::python {
 void registerExceptions(pybind11::module_& m);
 [[noreturn]] void raise(const cli::Outcome& failure);
 
-// work() with the GIL held: for work that reads Python objects.
+// work() with the GIL held: for work that reads Python objects (or only checks them).
 template <class Work>
 auto callGuarded(Work&& work) {
     try {

@@ -1,5 +1,6 @@
 #include "scenario/scenario.h"
 
+#include "bridge/bridge_loader.h"
 #include "common/units.h"
 #include "io/input_file.h"
 #include "io/toml_reader.h"
@@ -44,7 +45,7 @@ struct ScenarioParser {
         };
         s.train_file = path("train");
         s.bridge_file = path("bridge");
-        s.cache_dir = r.get<std::string>(root, "cache_dir", "out/cache", "the scenario");
+        s.cache_dir = r.get<std::string>(root, "cache_dir", kDefaultCacheDir, "the scenario");
         if (root.get("modes") && root.get("fmax_hz"))
             r.fail(root.get("fmax_hz"), "give either modes or fmax_hz, not both");
         if (root.get("modes")) {

@@ -1,11 +1,13 @@
 # The Python module's tests run beside the command line: every function is
 # checked against what `trainbridge` writes for the same input. ctest sets
 # PYTHONPATH to the built module and names the binary and the source tree.
+import csv
 import json
 import os
 import pathlib
 import subprocess
 
+import numpy as np
 import pytest
 
 SOURCE = pathlib.Path(os.environ["TRAINBRIDGE_SOURCE_DIR"])
@@ -28,6 +30,14 @@ def cli_error(*args):
     lines = [l for l in err.splitlines() if l.startswith("error: ")]
     assert len(lines) == 1, err
     return lines[0][len("error: "):]
+
+
+def read_csv(path):
+    """A CSV file the command line wrote, as {column: array}."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, values = rows[0], np.array(rows[1:], dtype=float)
+    return {name: values[:, k] for k, name in enumerate(header)}
 
 
 def read_json(path):

@@ -1,19 +1,10 @@
 # run and compare against the command line's files for the same scenario:
 # the same summary (wall times aside) and the same histories, column by column.
-import csv
-
 import numpy as np
 import pytest
 import trainbridge
 
-from conftest import TESTDATA, cli_error, read_json, run_cli, without_wall_times
-
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    header, values = rows[0], np.array(rows[1:], dtype=float)
-    return {name: values[:, k] for k, name in enumerate(header)}
+from conftest import TESTDATA, cli_error, read_csv, read_json, run_cli, without_wall_times
 
 
 def assert_same_columns(python, written, time_s):

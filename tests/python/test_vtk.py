@@ -4,6 +4,7 @@
 import json
 import math
 import tomllib
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
@@ -12,7 +13,7 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
 import trainbridge
 
-from conftest import SOURCE, TESTDATA, read_json, run_cli
+from conftest import SOURCE, TESTDATA, read_csv, read_json, run_cli
 
 # Each element kind's VTK cell (line, quad, hexahedron, vertex), in the order the file's are drawn.
 VTK_TYPES = {"beam": 3, "shell": 9, "solid": 12, "spring": 3, "rigid_link": 3, "coupled_dofs": 3, "mass": 1}
@@ -113,11 +114,9 @@ def test_a_viaducts_shapes_at_its_rails_are_the_modal_files(tmp_path):
 
 
 def test_a_runs_frames_show_the_rail_and_the_wheels_where_the_run_has_them(quarter_car, tmp_path):
-    import xml.etree.ElementTree as ET
-
     run_cli("run", quarter_car, "-o", tmp_path / "out", "--vtk", tmp_path / "vtk", "--vtk-rate", 100)
     steps = ET.parse(tmp_path / "vtk" / "run.pvd").getroot().find("Collection").findall("DataSet")
-    bridge = {name: values for name, values in zip(*_read_columns(tmp_path / "out" / "bridge.csv"))}
+    bridge = read_csv(tmp_path / "out" / "bridge.csv")
     time_s = bridge["time_s"]
     # 1000 Hz of output at 100 frames per second: every tenth sample.
     assert len(steps) == len(range(0, len(time_s), 10))
@@ -142,15 +141,6 @@ def test_a_runs_frames_show_the_rail_and_the_wheels_where_the_run_has_them(quart
         rail = [grid.GetCell(0).GetPointId(j) for j in range(grid.GetCell(0).GetNumberOfPoints())]
         expected = np.interp(x, points[rail, 0], u[rail, 2], left=0, right=0)
         assert u[grid.GetCell(wheels[0]).GetPointId(0), 2] == pytest.approx(expected, rel=1e-9, abs=1e-15)
-
-
-def _read_columns(path):
-    import csv
-
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    values = np.array(rows[1:], dtype=float)
-    return rows[0], [values[:, k] for k in range(values.shape[1])]
 
 
 def test_a_runs_wheels_stand_on_their_tracks_rails(tmp_path):
